@@ -1,0 +1,60 @@
+cmake_minimum_required(VERSION 3.20)
+project(lwrl LANGUAGES C CXX VERSION 0.1.0)
+
+# Options (DESIGN.md): MPI is built when found, tests and benchmarks can be switched off.
+option(LWRL_BUILD_TESTS "Build the gtest suite" ON)
+option(LWRL_BUILD_BENCH "Build the Google Benchmark executables" ON)
+set(LWRL_WITH_MPI "AUTO" CACHE STRING "MPI support: AUTO, ON or OFF")
+set(LWRL_SANITIZE "" CACHE STRING "Sanitizers, e.g. address,undefined")
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+endif()
+
+if(LWRL_SANITIZE)
+  add_compile_options(-fsanitize=${LWRL_SANITIZE} -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=${LWRL_SANITIZE})
+endif()
+
+# Torch: Debian's libtorch-dev, or a pip wheel via
+#   -DCMAKE_PREFIX_PATH=$(python3 -c 'import torch;print(torch.utils.cmake_prefix_path)')
+find_package(Torch REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(spdlog REQUIRED)
+find_package(fmt REQUIRED)
+find_package(Threads REQUIRED)
+
+if(NOT LWRL_WITH_MPI STREQUAL "OFF")
+  find_package(MPI COMPONENTS C)
+  if(MPI_C_FOUND)
+    set(LWRL_HAVE_MPI ON)
+  elseif(LWRL_WITH_MPI STREQUAL "ON")
+    message(FATAL_ERROR "LWRL_WITH_MPI=ON but MPI was not found")
+  endif()
+endif()
+
+include(cmake/lwrl.cmake)
+
+add_subdirectory(core)
+add_subdirectory(envs)
+add_subdirectory(nets)
+add_subdirectory(agents)
+add_subdirectory(algos)
+add_subdirectory(experiments)
+add_subdirectory(tools)
+
+if(LWRL_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()

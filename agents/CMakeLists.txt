@@ -1,0 +1,1 @@
+# agents: see DESIGN.md. Each subfolder adds its own library.

@@ -1,0 +1,1 @@
+# algos: see DESIGN.md. Each subfolder adds its own library.

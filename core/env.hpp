@@ -1,0 +1,46 @@
+#pragma once
+// The environment interface (DESIGN.md): torch-free, and allocation-free in step(): the env
+// writes its observation into a buffer the caller owns.
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/spaces.hpp"
+#include "core/span.hpp"
+#include "core/traffic_metrics.hpp"
+
+namespace lwrl {
+
+struct EnvSpec {
+  std::string name;
+  Box observation;          // obs shape and bounds (may be unbounded)
+  Box action;               // action shape and bounds: step() clips into them
+  int horizon = 0;          // decisions per episode (time-truncated after that)
+  double decision_dt_s = 1; // simulated seconds between two decisions
+  std::size_t obs_size() const { return observation.size(); }
+  std::size_t act_size() const { return action.size(); }
+};
+
+struct StepResult {
+  double reward = 0.0;
+  bool terminated = false;  // a terminal state: no bootstrap
+  bool truncated = false;   // the time limit: bootstrap from the value of the last obs
+  bool done() const { return terminated || truncated; }
+};
+
+class Env {
+ public:
+  virtual ~Env() = default;
+  virtual const EnvSpec& spec() const = 0;
+  // Starts an episode; every random draw of the episode comes from `seed`.
+  virtual void reset(uint64_t seed, span<float> obs) = 0;
+  // Applies `action` (clipped to spec().action; NaN is an error) for decision_dt_s seconds.
+  virtual StepResult step(span<const float> action, span<float> obs) = 0;
+  virtual TrafficMetrics metrics() const { return {}; }
+};
+
+using EnvFactory = std::function<std::unique_ptr<Env>()>;
+
+}  // namespace lwrl

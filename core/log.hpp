@@ -1,0 +1,15 @@
+#pragma once
+// Logging through spdlog: one named logger "lwrl", to stderr, optionally also to a file.
+#include <spdlog/spdlog.h>
+
+#include <string>
+
+namespace lwrl {
+
+spdlog::logger& log();
+// Sets the level ("trace", "debug", "info", "warn", "error", "off").
+void set_log_level(const std::string& level);
+// Adds a file sink (e.g. runs/<exp>/<seed>/train.log).
+void log_to_file(const std::string& path);
+
+}  // namespace lwrl

@@ -1,0 +1,2 @@
+// Compiles the precompiled torch header once (target lwrl_torch_pch); see cmake/lwrl.cmake.
+#include <torch/torch.h>

@@ -1,0 +1,18 @@
+#pragma once
+// Traffic performance measures of an episode so far (REFERENCE.md items 1 and 5; paper Table).
+// US units as in the paper's table: vehicle-hours, vehicle-miles, miles per hour.
+namespace lwrl {
+
+struct TrafficMetrics {
+  bool valid = false;          // false for envs that are not traffic networks
+  double vht_mainline = 0.0;   // veh.h spent on the freeway cells
+  double vht_queue = 0.0;      // veh.h spent waiting in on-ramp queues
+  double vmt = 0.0;            // veh.mi travelled on the freeway cells
+  double delay = 0.0;          // veh.h beyond free-flow travel time (mainline + queues)
+  double duration_h = 0.0;     // simulated time covered
+  double vht() const { return vht_mainline + vht_queue; }
+  // Space-mean speed over the mainline: VMT / VHT_mainline (mph).
+  double avg_speed_mph() const { return vht_mainline > 0 ? vmt / vht_mainline : 0.0; }
+};
+
+}  // namespace lwrl

@@ -1,0 +1,59 @@
+#pragma once
+// N environments stepped together (DESIGN.md "VecEnv"): one contiguous observation batch
+// [N x obs_size] (a tensor can view it without a copy), a small thread pool, auto-reset.
+// Env i starts its k-th episode with seed + i + k N, so runs are reproducible and the
+// results do not depend on the number of threads.
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "core/env.hpp"
+#include "core/thread_pool.hpp"
+
+namespace lwrl {
+
+class VecEnv {
+ public:
+  VecEnv(const EnvFactory& factory, int num_envs, int num_threads = 1);
+
+  const EnvSpec& spec() const { return envs_.front()->spec(); }
+  int num_envs() const { return static_cast<int>(envs_.size()); }
+  Env& env(int i) { return *envs_[i]; }
+
+  // Starts a fresh episode in every env from base seed `seed`.
+  void reset(uint64_t seed);
+  // Steps env i with actions[i * act_size ...]; a finished env is reset at once: obs() then
+  // holds its next episode's first observation and final_obs() the finished one's last.
+  void step(span<const float> actions);
+
+  span<float> obs() { return {obs_.data(), obs_.size()}; }
+  span<const float> obs() const { return {obs_.data(), obs_.size()}; }
+  span<const float> final_obs(int i) const {
+    return {final_obs_.data() + i * obs_size_, obs_size_};
+  }
+  const std::vector<double>& rewards() const { return rewards_; }
+  const std::vector<uint8_t>& terminated() const { return terminated_; }
+  const std::vector<uint8_t>& truncated() const { return truncated_; }
+  // The return, length and metrics of the episode env i finished at the last step.
+  double finished_return(int i) const { return finished_return_[i]; }
+  int finished_length(int i) const { return finished_length_[i]; }
+  const TrafficMetrics& finished_metrics(int i) const { return finished_metrics_[i]; }
+  int64_t total_steps() const { return total_steps_; }
+
+ private:
+  uint64_t next_seed(int i);
+
+  std::vector<std::unique_ptr<Env>> envs_;
+  ThreadPool pool_;
+  std::size_t obs_size_, act_size_;
+  uint64_t seed_ = 0;
+  std::vector<uint64_t> episode_index_;
+  std::vector<float> obs_, final_obs_;
+  std::vector<double> rewards_, running_return_, finished_return_;
+  std::vector<int> running_length_, finished_length_;
+  std::vector<uint8_t> terminated_, truncated_;
+  std::vector<TrafficMetrics> finished_metrics_;
+  int64_t total_steps_ = 0;
+};
+
+}  // namespace lwrl

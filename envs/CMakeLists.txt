@@ -1,0 +1,1 @@
+# envs: see DESIGN.md. Each subfolder adds its own library.

@@ -1,0 +1,1 @@
+# nets: see DESIGN.md. Each subfolder adds its own library.

@@ -1,0 +1,120 @@
+// VecEnv: seeding (env i starts from seed + i), auto-reset and identical results whatever the
+// number of threads, on a tiny random-walk env.
+#include <gtest/gtest.h>
+
+#include "core/rng.hpp"
+#include "core/vec_env.hpp"
+
+using namespace lwrl;
+
+namespace {
+// obs = [position, seed of the episode]; the position moves by action + noise; the episode
+// terminates when |position| > 2 and is truncated after 7 steps.
+class WalkEnv : public Env {
+ public:
+  WalkEnv() {
+    spec_.name = "walk";
+    spec_.observation = Box::unbounded({2});
+    spec_.action = Box::uniform({1}, -1.f, 1.f);
+    spec_.horizon = 7;
+  }
+  const EnvSpec& spec() const override { return spec_; }
+  void reset(uint64_t seed, span<float> obs) override {
+    rng_.reseed(seed);
+    seed_ = seed;
+    x_ = rng_.uniform(-0.5, 0.5);
+    t_ = 0;
+    write(obs);
+  }
+  StepResult step(span<const float> action, span<float> obs) override {
+    float a = action[0];
+    spec_.action.clip({&a, 1});
+    x_ += a + 0.3 * rng_.normal();
+    ++t_;
+    write(obs);
+    StepResult r;
+    r.reward = -x_ * x_;
+    r.terminated = std::abs(x_) > 2.0;
+    r.truncated = t_ >= spec_.horizon;
+    return r;
+  }
+
+ private:
+  void write(span<float> obs) {
+    obs[0] = static_cast<float>(x_);
+    obs[1] = static_cast<float>(seed_);
+  }
+  EnvSpec spec_;
+  Rng rng_;
+  uint64_t seed_ = 0;
+  double x_ = 0;
+  int t_ = 0;
+};
+
+struct Trace {
+  std::vector<float> obs;
+  std::vector<double> rewards;
+  std::vector<uint8_t> done;
+};
+
+Trace run(int threads, int n_envs = 5, int steps = 60) {
+  VecEnv venv([] { return std::make_unique<WalkEnv>(); }, n_envs, threads);
+  venv.reset(100);
+  Trace tr;
+  Rng act_rng(1);
+  std::vector<float> actions(n_envs);
+  for (int s = 0; s < steps; ++s) {
+    for (auto& a : actions) a = static_cast<float>(act_rng.uniform(-1.5, 1.5));
+    venv.step(actions);
+    tr.obs.insert(tr.obs.end(), venv.obs().begin(), venv.obs().end());
+    tr.rewards.insert(tr.rewards.end(), venv.rewards().begin(), venv.rewards().end());
+    for (int i = 0; i < n_envs; ++i)
+      tr.done.push_back(venv.terminated()[i] | (venv.truncated()[i] << 1));
+  }
+  return tr;
+}
+}  // namespace
+
+TEST(VecEnv, EnvIStartsFromSeedPlusI) {
+  VecEnv venv([] { return std::make_unique<WalkEnv>(); }, 3, 1);
+  venv.reset(40);
+  for (int i = 0; i < 3; ++i) EXPECT_EQ(venv.obs()[i * 2 + 1], 40.0f + i);
+}
+
+TEST(VecEnv, SameResultsWithOneAndTwoThreads) {
+  const Trace a = run(1), b = run(2), c = run(2);
+  EXPECT_EQ(a.obs, b.obs);
+  EXPECT_EQ(a.rewards, b.rewards);
+  EXPECT_EQ(a.done, b.done);
+  EXPECT_EQ(b.obs, c.obs);
+}
+
+TEST(VecEnv, AutoResetStartsANewEpisodeWithAFreshSeed) {
+  const int n = 3;
+  VecEnv venv([] { return std::make_unique<WalkEnv>(); }, n, 2);
+  venv.reset(0);
+  std::vector<float> zero(n, 0.f);
+  std::vector<int> episodes(n, 0);
+  for (int s = 0; s < 7; ++s) {
+    venv.step(zero);
+    for (int i = 0; i < n; ++i) {
+      if (venv.terminated()[i] || venv.truncated()[i]) {
+        // The k-th episode (from 0) of env i is seeded with seed + i + k N.
+        EXPECT_EQ(venv.final_obs(i)[1], static_cast<float>(i + episodes[i] * n));
+        ++episodes[i];
+        EXPECT_EQ(venv.obs()[i * 2 + 1], static_cast<float>(i + episodes[i] * n));
+        EXPECT_GE(venv.finished_length(i), 1);
+      }
+    }
+  }
+  // every env ended at least its first episode within the 7-step horizon
+  for (int i = 0; i < n; ++i) EXPECT_GE(episodes[i], 1);
+  EXPECT_EQ(venv.total_steps(), 7 * n);
+}
+
+TEST(VecEnv, RejectsWrongActionCount) {
+  VecEnv venv([] { return std::make_unique<WalkEnv>(); }, 2, 1);
+  venv.reset(0);
+  std::vector<float> a(3);
+  EXPECT_THROW(venv.step(a), std::invalid_argument);
+}

@@ -1,0 +1,5 @@
+# The lwrl command and the benchmarks.
+if(LWRL_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()

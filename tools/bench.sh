@@ -1,0 +1,16 @@
+#!/usr/bin/env bash
+# Benchmarks (never part of the tests): Release build of tools/bench/*, then a run of each,
+# printing Google Benchmark's table.   tools/bench.sh [filter-regex]
+set -euo pipefail
+here=$(cd "$(dirname "$0")/.." && pwd)
+cd "$here"
+bash tools/setup.sh
+BUILD_DIR=${LWRL_BUILD_DIR:-build}
+cmake -S . -B "$BUILD_DIR" -G Ninja -DCMAKE_BUILD_TYPE=Release -DLWRL_BUILD_BENCH=ON >/dev/null
+cmake --build "$BUILD_DIR" -j"${LWRL_JOBS:-2}"
+filter=${1:-.}
+for b in "$BUILD_DIR"/tools/bench/bench_*; do
+  [[ -x "$b" ]] || continue
+  echo "== $(basename "$b")"
+  OMP_NUM_THREADS=1 "$b" --benchmark_filter="$filter"
+done

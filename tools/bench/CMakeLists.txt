@@ -1,0 +1,1 @@
+# Google Benchmark executables, one per subject (see tools/bench.sh).

@@ -1,7 +1,7 @@
 # core: torch-free base (Env interface, spaces, config, logging, csv, rng, VecEnv, GAE,
 # running statistics, checkpoints). Torch-using helpers live in core/torch (lwrl_core_torch).
 add_library(lwrl_core STATIC
-  advantage.cpp checkpoint.cpp config.cpp csv.cpp log.cpp running_mean_std.cpp spaces.cpp
+  advantage.cpp checkpoint.cpp config.cpp csv.cpp episode.cpp log.cpp running_mean_std.cpp spaces.cpp
   thread_pool.cpp vec_env.cpp)
 target_include_directories(lwrl_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(lwrl_core PUBLIC yaml-cpp spdlog::spdlog fmt::fmt Threads::Threads)

@@ -19,6 +19,9 @@ struct EnvSpec {
   Box action;               // action shape and bounds: step() clips into them
   int horizon = 0;          // decisions per episode (time-truncated after that)
   double decision_dt_s = 1; // simulated seconds between two decisions
+  // For envs whose observation is per cell ([cells x features]): the cell at which each action
+  // element acts (e.g. the cell of each metered on-ramp). Empty otherwise.
+  std::vector<int> controlled_cells;
   std::size_t obs_size() const { return observation.size(); }
   std::size_t act_size() const { return action.size(); }
 };
@@ -38,7 +41,11 @@ class Env {
   virtual void reset(uint64_t seed, span<float> obs) = 0;
   // Applies `action` (clipped to spec().action; NaN is an error) for decision_dt_s seconds.
   virtual StepResult step(span<const float> action, span<float> obs) = 0;
+  // Performance measures of the episode so far (traffic envs; `valid` false otherwise).
   virtual TrafficMetrics metrics() const { return {}; }
+  // Density of every cell now (veh per unit length of the env), for time-space diagrams;
+  // empty for envs without cells.
+  virtual span<const double> densities() const { return {}; }
 };
 
 using EnvFactory = std::function<std::unique_ptr<Env>()>;

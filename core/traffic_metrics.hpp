@@ -10,6 +10,11 @@ struct TrafficMetrics {
   double vmt = 0.0;            // veh.mi travelled on the freeway cells
   double delay = 0.0;          // veh.h beyond free-flow travel time (mainline + queues)
   double duration_h = 0.0;     // simulated time covered
+  // The state now (not accumulated): vehicles on the mainline and in the on-ramp queues, and
+  // the vehicles that have left the network so far.
+  double vehicles_mainline = 0.0;
+  double vehicles_queue = 0.0;
+  double vehicles_out = 0.0;
   double vht() const { return vht_mainline + vht_queue; }
   // Space-mean speed over the mainline: VMT / VHT_mainline (mph).
   double avg_speed_mph() const { return vht_mainline > 0 ? vmt / vht_mainline : 0.0; }

@@ -1,1 +1,16 @@
-# envs: see DESIGN.md. Each subfolder adds its own library.
+# envs: torch-free simulators and environments, a library per subfolder.
+foreach(d lwr bay_bridge painter scenario ctm freeway pendulum)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${d}/CMakeLists.txt)
+    add_subdirectory(${d})
+  endif()
+endforeach()
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/registry.cpp)
+  add_library(lwrl_envs STATIC registry.cpp)
+  target_link_libraries(lwrl_envs PUBLIC lwrl_core)
+  foreach(l lwrl_lwr lwrl_bay_bridge lwrl_painter lwrl_scenario lwrl_ctm lwrl_freeway lwrl_pendulum)
+    if(TARGET ${l})
+      target_link_libraries(lwrl_envs PUBLIC ${l})
+    endif()
+  endforeach()
+  lwrl_warnings(lwrl_envs)
+endif()

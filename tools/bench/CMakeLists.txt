@@ -1,1 +1,4 @@
-# Google Benchmark executables, one per subject (see tools/bench.sh).
+# Google Benchmark executables (tools/bench.sh runs them); each topic has its own .cmake file.
+foreach(topic lwr ctm nets algos)
+  include(${CMAKE_CURRENT_SOURCE_DIR}/${topic}.cmake OPTIONAL)
+endforeach()

@@ -1,0 +1,62 @@
+#pragma once
+// A freeway corridor for the Cell Transmission Model (REFERENCE.md items 3-4): a mainline of
+// cells, on-ramps that merge into a cell, off-ramps that diverge from a cell, and piecewise
+// constant demand and split-ratio profiles. Plain data: the YAML loader, the BeATS importer and
+// the built-in i210e scenario produce it; envs/ctm simulates it.
+#include <limits>
+#include <string>
+#include <vector>
+
+namespace lwrl {
+
+// A piecewise-constant time series (BeATS demandProfile / splitRatio): value k holds on
+// [start_s + k dt_s, start_s + (k+1) dt_s); the first value holds before start_s and the last
+// one after the end.
+struct Profile {
+  double start_s = 0.0;  // time of day of the first value, seconds after midnight
+  double dt_s = 300.0;
+  std::vector<double> values;
+  double at(double t_s) const;
+};
+
+// One mainline cell and its triangular fundamental diagram.
+struct Cell {
+  double length_m = 200.0;
+  double lanes = 1.0;
+  double capacity_vph_per_lane = 2000.0;
+  double free_flow_speed_kph = 100.0;
+  double congestion_speed_kph = 30.0;
+  double jam_density_vpkm_per_lane = 0.0;  // 0: triangular, C/vf + C/w
+  double capacity_drop = 0.0;              // fraction of capacity lost when congested
+  double jam_density() const;              // veh/km/lane, resolved
+  double critical_density() const;         // veh/km/lane, C / vf
+};
+
+struct OnRamp {
+  std::string name;
+  int cell = 0;              // mainline cell it merges into (at that cell's upstream end)
+  bool metered = true;
+  double capacity_vph = 1900.0;  // ramp discharge capacity (all lanes)
+  double lanes = 1.0;
+  double queue_limit_veh = std::numeric_limits<double>::infinity();  // inf: unbounded queue
+  Profile demand_vph;
+};
+
+struct OffRamp {
+  std::string name;
+  int cell = 0;              // mainline cell it leaves from (at that cell's downstream end)
+  double capacity_vph = std::numeric_limits<double>::infinity();
+  Profile split;             // fraction of the cell's outflow that takes the off-ramp
+};
+
+struct Scenario {
+  std::string name;
+  std::vector<Cell> cells;
+  std::vector<OnRamp> on_ramps;   // ordered by cell
+  std::vector<OffRamp> off_ramps; // ordered by cell
+  Profile mainline_demand_vph;    // upstream boundary demand into cell 0
+  double sim_dt_s = 4.0;
+  double length_m() const;
+};
+
+}  // namespace lwrl

@@ -1,0 +1,20 @@
+#include "envs/scenario/regrid.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace lwrl {
+
+int regrid_count(double length_m, double target_cell_m) {
+  return std::max(1, static_cast<int>(std::lround(length_m / target_cell_m)));
+}
+
+void append_link_cells(const Cell& fd, double length_m, double target_cell_m, int count,
+                       std::vector<Cell>& out) {
+  const int n = count > 0 ? count : regrid_count(length_m, target_cell_m);
+  Cell c = fd;
+  c.length_m = length_m / n;
+  for (int i = 0; i < n; ++i) out.push_back(c);
+}
+
+}  // namespace lwrl

@@ -1,0 +1,222 @@
+// The YAML form of a corridor (envs/scenario/README.md): read with lwrl::Config so that every
+// error names file:line and key, then checked for physical sense (validate.hpp).
+#include "envs/scenario/yaml_io.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <filesystem>
+#include <limits>
+#include <sstream>
+
+#include "core/checkpoint.hpp"
+#include "core/config.hpp"
+#include "core/csv.hpp"
+#include "envs/scenario/regrid.hpp"
+#include "envs/scenario/validate.hpp"
+
+namespace lwrl {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// Fundamental-diagram keys of a cell or link; absent keys take `d` (the `fd:` section).
+Cell read_fd(const Config& c, const Cell& d) {
+  Cell x = d;
+  x.lanes = c.get<double>("lanes", d.lanes, positive());
+  x.capacity_vph_per_lane = c.get<double>("capacity_vph_per_lane", d.capacity_vph_per_lane,
+                                          positive());
+  x.free_flow_speed_kph = c.get<double>("free_flow_speed_kph", d.free_flow_speed_kph, positive());
+  x.congestion_speed_kph =
+      c.get<double>("congestion_speed_kph", d.congestion_speed_kph, positive());
+  x.jam_density_vpkm_per_lane =
+      c.get<double>("jam_density_vpkm_per_lane", d.jam_density_vpkm_per_lane, non_negative());
+  Range drop = between(0, 1);
+  drop.hi_open = true;
+  x.capacity_drop = c.get<double>("capacity_drop", d.capacity_drop, drop);
+  return x;
+}
+
+// A profile section: {start_s, dt_s, values: [...]} or {start_s, dt_s, csv: f.csv, column: c}.
+Profile read_profile(const Config& parent, const std::string& key, double lo, double hi,
+                     const std::string& base_dir) {
+  const Config p = parent.section(key);
+  Profile out;
+  out.start_s = p.get<double>("start_s", 0.0, non_negative());
+  out.dt_s = p.get<double>("dt_s", 300.0, positive());
+  const bool inline_values = p.has("values"), from_csv = p.has("csv");
+  if (inline_values && from_csv) p.fail("csv", "give either values or csv, not both");
+  if (!inline_values && !from_csv)
+    p.fail("", "missing values (a list) or csv (a file name, with column)");
+  if (inline_values) {
+    out.values = p.require<std::vector<double>>("values", between(lo, hi));
+    if (out.values.empty()) p.fail("values", "expected at least one value");
+    return out;
+  }
+  const std::string file = p.require<std::string>("csv");
+  const std::string column = p.require<std::string>("column");
+  std::filesystem::path csv_path(file);
+  if (csv_path.is_relative()) csv_path = std::filesystem::path(base_dir) / csv_path;
+  const CsvTable t = read_csv(csv_path.string());
+  if (t.column(column) < 0) {
+    std::string have;
+    for (const auto& h : t.header) have += (have.empty() ? "" : ", ") + h;
+    p.fail("column", "no column \"" + column + "\" in " + csv_path.string() + " (columns: " +
+                         have + ")");
+  }
+  out.values = t.column_values(column);
+  if (out.values.empty()) p.fail("csv", csv_path.string() + " has no data rows");
+  const std::string problem = profile_problem(out, lo, hi, "column \"" + column + "\"");
+  if (!problem.empty()) p.fail("csv", csv_path.string() + ": " + problem);
+  return out;
+}
+
+// A ramp's `cell:` or, in the links form, `link:` (upstream cell of the link for an on-ramp,
+// downstream cell for an off-ramp).
+int read_ramp_cell(const Config& r, int n_cells, const std::vector<int>& link_first,
+                   const std::vector<int>& link_last, bool on_ramp) {
+  const bool has_cell = r.has("cell"), has_link = r.has("link");
+  if (has_cell && has_link) r.fail("link", "give either cell or link, not both");
+  if (has_link) {
+    if (link_first.empty()) r.fail("link", "link: needs the links form of the mainline");
+    const int l = r.require<int>("link", between(0, static_cast<double>(link_first.size()) - 1));
+    return on_ramp ? link_first[l] : link_last[l];
+  }
+  if (!has_cell) r.fail("cell", "missing required key (expected cell or link)");
+  return r.require<int>("cell", between(0, n_cells - 1));
+}
+
+}  // namespace
+
+Scenario load_scenario_yaml(const std::string& path) {
+  const Config c = Config::load_file(path);
+  const std::string base_dir = std::filesystem::path(path).parent_path().string();
+  Scenario s;
+  s.name = c.get<std::string>("name", std::filesystem::path(path).stem().string());
+  s.sim_dt_s = c.get<double>("sim_dt_s", 4.0, positive());
+  const Cell defaults = read_fd(c.optional_section("fd"), Cell{});
+
+  // Mainline: explicit cells, or links re-gridded into cells of about cell_length_m.
+  const bool has_cells = c.has("cells"), has_links = c.has("links");
+  if (has_cells && has_links) c.fail("links", "give either cells or links, not both");
+  if (!has_cells && !has_links) c.fail("cells", "missing mainline (give cells or links)");
+  std::vector<int> link_first, link_last;
+  if (has_cells) {
+    for (const Config& cc : c.list("cells", true)) {
+      Cell cell = read_fd(cc, defaults);
+      cell.length_m = cc.require<double>("length_m", positive());
+      const std::string problem = cell_problem(cell, s.sim_dt_s);
+      if (!problem.empty()) cc.fail("", problem);
+      s.cells.push_back(cell);
+    }
+  } else {
+    const double target_m = c.get<double>("cell_length_m", 200.0, positive());
+    for (const Config& lc : c.list("links", true)) {
+      const Cell fd = read_fd(lc, defaults);
+      const double length_m = lc.require<double>("length_m", positive());
+      const int count = lc.get<int>("cells", 0, at_least(1));
+      link_first.push_back(static_cast<int>(s.cells.size()));
+      append_link_cells(fd, length_m, target_m, count, s.cells);
+      link_last.push_back(static_cast<int>(s.cells.size()) - 1);
+      const std::string problem = cell_problem(s.cells.back(), s.sim_dt_s);
+      if (!problem.empty()) lc.fail("", problem);
+    }
+  }
+  if (s.cells.empty()) c.fail(has_cells ? "cells" : "links", "expected at least one entry");
+  const int n = static_cast<int>(s.cells.size());
+
+  s.mainline_demand_vph = read_profile(c, "mainline_demand_vph", 0, kInf, base_dir);
+
+  const auto on = c.list("on_ramps");
+  for (std::size_t i = 0; i < on.size(); ++i) {
+    const Config& r = on[i];
+    OnRamp o;
+    o.name = r.get<std::string>("name", "on_ramp_" + std::to_string(i));
+    o.cell = read_ramp_cell(r, n, link_first, link_last, true);
+    o.metered = r.get<bool>("metered", true);
+    o.capacity_vph = r.get<double>("capacity_vph", 1900.0, positive());
+    o.lanes = r.get<double>("lanes", 1.0, positive());
+    o.queue_limit_veh = r.get<double>("queue_limit_veh", kInf, positive());
+    o.demand_vph = read_profile(r, "demand_vph", 0, kInf, base_dir);
+    s.on_ramps.push_back(std::move(o));
+  }
+  const auto off = c.list("off_ramps");
+  for (std::size_t i = 0; i < off.size(); ++i) {
+    const Config& r = off[i];
+    OffRamp o;
+    o.name = r.get<std::string>("name", "off_ramp_" + std::to_string(i));
+    o.cell = read_ramp_cell(r, n, link_first, link_last, false);
+    o.capacity_vph = r.get<double>("capacity_vph", kInf, positive());
+    o.split = read_profile(r, "split", 0, 1, base_dir);
+    s.off_ramps.push_back(std::move(o));
+  }
+  c.finish();
+  sort_ramps_by_cell(s);
+  return s;
+}
+
+namespace {
+
+// Shortest text that reads back to the same double (std::to_chars round trip).
+std::string exact(double v) {
+  char buf[64];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, r.ptr);
+}
+
+std::string quoted(const std::string& s) {
+  std::string q = "\"";
+  for (char ch : s) {
+    if (ch == '"' || ch == '\\') q += '\\';
+    q += ch;
+  }
+  return q + "\"";
+}
+
+std::string profile_text(const Profile& p) {
+  std::string t = "{start_s: " + exact(p.start_s) + ", dt_s: " + exact(p.dt_s) + ", values: [";
+  for (std::size_t k = 0; k < p.values.size(); ++k) t += (k ? ", " : "") + exact(p.values[k]);
+  return t + "]}";
+}
+
+}  // namespace
+
+void write_scenario_yaml(const Scenario& s, const std::string& path) {
+  std::ostringstream y;
+  y << "# lwrl freeway scenario (format: envs/scenario/README.md)\n";
+  y << "name: " << quoted(s.name) << "\n";
+  y << "sim_dt_s: " << exact(s.sim_dt_s) << "\n";
+  y << "# " << s.cells.size() << " cells, " << exact(s.length_m()) << " m\n";
+  y << "cells:\n";
+  for (const Cell& c : s.cells) {
+    y << "  - {length_m: " << exact(c.length_m) << ", lanes: " << exact(c.lanes)
+      << ", capacity_vph_per_lane: " << exact(c.capacity_vph_per_lane)
+      << ", free_flow_speed_kph: " << exact(c.free_flow_speed_kph)
+      << ", congestion_speed_kph: " << exact(c.congestion_speed_kph);
+    if (c.jam_density_vpkm_per_lane != 0)
+      y << ", jam_density_vpkm_per_lane: " << exact(c.jam_density_vpkm_per_lane);
+    if (c.capacity_drop != 0) y << ", capacity_drop: " << exact(c.capacity_drop);
+    y << "}\n";
+  }
+  y << "mainline_demand_vph: " << profile_text(s.mainline_demand_vph) << "\n";
+  y << "on_ramps:" << (s.on_ramps.empty() ? " []" : "") << "\n";
+  for (const OnRamp& o : s.on_ramps) {
+    y << "  - name: " << quoted(o.name) << "\n";
+    y << "    cell: " << o.cell << "\n";
+    y << "    metered: " << (o.metered ? "true" : "false") << "\n";
+    y << "    capacity_vph: " << exact(o.capacity_vph) << "\n";
+    y << "    lanes: " << exact(o.lanes) << "\n";
+    if (std::isfinite(o.queue_limit_veh))
+      y << "    queue_limit_veh: " << exact(o.queue_limit_veh) << "\n";
+    y << "    demand_vph: " << profile_text(o.demand_vph) << "\n";
+  }
+  y << "off_ramps:" << (s.off_ramps.empty() ? " []" : "") << "\n";
+  for (const OffRamp& o : s.off_ramps) {
+    y << "  - name: " << quoted(o.name) << "\n";
+    y << "    cell: " << o.cell << "\n";
+    if (std::isfinite(o.capacity_vph)) y << "    capacity_vph: " << exact(o.capacity_vph) << "\n";
+    y << "    split: " << profile_text(o.split) << "\n";
+  }
+  atomic_write(path, y.str());
+}
+
+}  // namespace lwrl

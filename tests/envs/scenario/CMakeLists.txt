@@ -1,0 +1,1 @@
+lwrl_test(test_scenario_yaml SOURCES test_scenario_yaml.cpp LIBS lwrl_scenario)

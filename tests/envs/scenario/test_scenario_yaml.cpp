@@ -1,0 +1,324 @@
+// Scenario YAML: the documented forms load as specified (hand-computed re-gridding), a written
+// scenario loads back identical, and each kind of bad input names file:line, key and the reason.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+
+#include "core/error.hpp"
+#include "envs/scenario/yaml_io.hpp"
+
+using namespace lwrl;
+namespace fs = std::filesystem;
+
+namespace {
+
+fs::path temp_dir() {
+  const fs::path d = fs::temp_directory_path() /
+                     ("lwrl_test_scenario_yaml_" + std::to_string(::getpid()));
+  fs::create_directories(d);
+  return d;
+}
+
+std::string write_file(const std::string& name, const std::string& text) {
+  const fs::path p = temp_dir() / name;
+  std::ofstream(p) << text;
+  return p.string();
+}
+
+std::string error_of(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+const char* kBase =
+    "name: demo\n"
+    "sim_dt_s: 4\n"
+    "fd: {lanes: 3, capacity_vph_per_lane: 1800, free_flow_speed_kph: 90, "
+    "congestion_speed_kph: 18}\n";
+
+const char* kRamps =
+    "mainline_demand_vph: {start_s: 43200, dt_s: 300, values: [4000, 4500]}\n"
+    "on_ramps:\n"
+    "  - name: late\n"
+    "    cell: 2\n"
+    "    demand_vph: {values: [300]}\n"
+    "  - name: early\n"
+    "    cell: 0\n"
+    "    metered: false\n"
+    "    queue_limit_veh: 40\n"
+    "    demand_vph: {values: [200, 250]}\n"
+    "off_ramps:\n"
+    "  - cell: 1\n"
+    "    split: {dt_s: 600, values: [0.1, 0.2]}\n";
+
+std::string load_error(const std::string& text) {
+  const std::string path = write_file("bad.yaml", text);
+  return error_of([&] { load_scenario_yaml(path); });
+}
+
+}  // namespace
+
+TEST(ScenarioYaml, ExplicitCellsTakeFdDefaultsAndRampsAreOrderedByCell) {
+  const std::string path = write_file(
+      "cells.yaml", std::string(kBase) +
+                        "cells:\n"
+                        "  - {length_m: 200}\n"
+                        "  - {length_m: 250, lanes: 4}\n"
+                        "  - {length_m: 300, jam_density_vpkm_per_lane: 150, capacity_drop: 0.05}\n" +
+                        kRamps);
+  const Scenario s = load_scenario_yaml(path);
+  EXPECT_EQ(s.name, "demo");
+  ASSERT_EQ(s.cells.size(), 3u);
+  EXPECT_DOUBLE_EQ(s.length_m(), 750.0);
+  EXPECT_DOUBLE_EQ(s.cells[0].lanes, 3.0);
+  EXPECT_DOUBLE_EQ(s.cells[1].lanes, 4.0);
+  EXPECT_DOUBLE_EQ(s.cells[0].capacity_vph_per_lane, 1800.0);
+  // Triangular jam density C/vf + C/w = 1800/90 + 1800/18 = 120 veh/km/lane.
+  EXPECT_DOUBLE_EQ(s.cells[0].jam_density(), 120.0);
+  EXPECT_DOUBLE_EQ(s.cells[2].jam_density(), 150.0);
+  EXPECT_DOUBLE_EQ(s.cells[2].capacity_drop, 0.05);
+  ASSERT_EQ(s.on_ramps.size(), 2u);
+  EXPECT_EQ(s.on_ramps[0].name, "early");
+  EXPECT_EQ(s.on_ramps[0].cell, 0);
+  EXPECT_FALSE(s.on_ramps[0].metered);
+  EXPECT_DOUBLE_EQ(s.on_ramps[0].queue_limit_veh, 40.0);
+  EXPECT_TRUE(std::isinf(s.on_ramps[1].queue_limit_veh));
+  EXPECT_DOUBLE_EQ(s.on_ramps[1].capacity_vph, 1900.0);
+  ASSERT_EQ(s.off_ramps.size(), 1u);
+  EXPECT_EQ(s.off_ramps[0].name, "off_ramp_0");
+  EXPECT_TRUE(std::isinf(s.off_ramps[0].capacity_vph));
+  // Piecewise constant: 43200 + 300 s is the second value.
+  EXPECT_DOUBLE_EQ(s.mainline_demand_vph.at(43200 + 299), 4000.0);
+  EXPECT_DOUBLE_EQ(s.mainline_demand_vph.at(43200 + 300), 4500.0);
+  EXPECT_DOUBLE_EQ(s.off_ramps[0].split.at(650), 0.2);
+}
+
+TEST(ScenarioYaml, LinksAreRegriddedAndRampsFindTheirLinkEnds) {
+  // 1000 m -> round(5) = 5 cells of 200 m; 1100 m -> round(5.5) = 6 cells of 183.3 m;
+  // 90 m -> at least one cell; `cells: 2` forces two cells of 150 m.
+  const std::string path = write_file(
+      "links.yaml", std::string(kBase) +
+                        "cell_length_m: 200\n"
+                        "links:\n"
+                        "  - {length_m: 1000}\n"
+                        "  - {length_m: 1100, lanes: 2}\n"
+                        "  - {length_m: 100}\n"
+                        "  - {length_m: 300, cells: 2}\n"
+                        "mainline_demand_vph: {values: [1000]}\n"
+                        "on_ramps:\n"
+                        "  - {link: 1, demand_vph: {values: [100]}}\n"
+                        "off_ramps:\n"
+                        "  - {link: 1, split: {values: [0.1]}}\n");
+  const Scenario s = load_scenario_yaml(path);
+  ASSERT_EQ(s.cells.size(), 5u + 6u + 1u + 2u);
+  EXPECT_NEAR(s.length_m(), 2500.0, 1e-9);
+  EXPECT_DOUBLE_EQ(s.cells[4].length_m, 200.0);
+  EXPECT_DOUBLE_EQ(s.cells[5].length_m, 1100.0 / 6);
+  EXPECT_DOUBLE_EQ(s.cells[5].lanes, 2.0);
+  EXPECT_DOUBLE_EQ(s.cells[11].length_m, 100.0);
+  EXPECT_DOUBLE_EQ(s.cells[12].length_m, 150.0);
+  ASSERT_EQ(s.on_ramps.size(), 1u);
+  EXPECT_EQ(s.on_ramps[0].cell, 5);   // upstream cell of link 1
+  EXPECT_EQ(s.off_ramps[0].cell, 10); // downstream cell of link 1
+}
+
+TEST(ScenarioYaml, ProfileFromCsvRelativeToTheYamlFolder) {
+  write_file("demand.csv", "time,main,ramp\n0,3000,100\n300,3500,150\n600,3200,120\n");
+  const std::string path = write_file(
+      "csv.yaml", std::string(kBase) +
+                      "cells: [{length_m: 200}]\n"
+                      "mainline_demand_vph: {csv: demand.csv, column: main, start_s: 3600}\n"
+                      "on_ramps:\n"
+                      "  - {cell: 0, demand_vph: {csv: demand.csv, column: ramp}}\n");
+  const Scenario s = load_scenario_yaml(path);
+  EXPECT_EQ(s.mainline_demand_vph.values, (std::vector<double>{3000, 3500, 3200}));
+  EXPECT_DOUBLE_EQ(s.mainline_demand_vph.start_s, 3600.0);
+  EXPECT_EQ(s.on_ramps[0].demand_vph.values, (std::vector<double>{100, 150, 120}));
+}
+
+TEST(ScenarioYaml, WriteThenLoadGivesTheSameScenario) {
+  Scenario s;
+  s.name = "round \"trip\"";
+  s.sim_dt_s = 2.5;
+  for (int i = 0; i < 7; ++i) {
+    Cell c;
+    c.length_m = 1000.0 / 3 + i * 0.1;
+    c.lanes = 3 + i % 3;
+    c.capacity_vph_per_lane = 1911.0 + 0.7 * i;
+    c.free_flow_speed_kph = 67 * 1.609344;
+    c.congestion_speed_kph = 19 * 1.609344;
+    c.jam_density_vpkm_per_lane = i == 3 ? 131.123456789 : 0.0;
+    c.capacity_drop = i == 5 ? 0.07 : 0.0;
+    s.cells.push_back(c);
+  }
+  s.mainline_demand_vph = {43200, 300, {5297, 6647.3, 7548.1e-1}};
+  OnRamp a;
+  a.name = "a";
+  a.cell = 1;
+  a.capacity_vph = 1900;
+  a.lanes = 2;
+  a.queue_limit_veh = 55.5;
+  a.demand_vph = {0, 300, {1.0 / 7, 2.0 / 7}};
+  OnRamp b = a;
+  b.name = "b";
+  b.cell = 6;
+  b.metered = false;
+  b.queue_limit_veh = std::numeric_limits<double>::infinity();
+  s.on_ramps = {a, b};
+  OffRamp x;
+  x.name = "x";
+  x.cell = 2;
+  x.split = {600, 900, {0.03354, 1.0 / 3, 0}};
+  OffRamp y = x;
+  y.name = "y";
+  y.cell = 4;
+  y.capacity_vph = 1234.5;
+  s.off_ramps = {x, y};
+
+  const std::string path = (temp_dir() / "written.yaml").string();
+  write_scenario_yaml(s, path);
+  const Scenario r = load_scenario_yaml(path);
+  EXPECT_EQ(r.name, s.name);
+  EXPECT_EQ(r.sim_dt_s, s.sim_dt_s);
+  ASSERT_EQ(r.cells.size(), s.cells.size());
+  for (std::size_t i = 0; i < s.cells.size(); ++i) {
+    EXPECT_EQ(r.cells[i].length_m, s.cells[i].length_m) << i;
+    EXPECT_EQ(r.cells[i].lanes, s.cells[i].lanes) << i;
+    EXPECT_EQ(r.cells[i].capacity_vph_per_lane, s.cells[i].capacity_vph_per_lane) << i;
+    EXPECT_EQ(r.cells[i].free_flow_speed_kph, s.cells[i].free_flow_speed_kph) << i;
+    EXPECT_EQ(r.cells[i].congestion_speed_kph, s.cells[i].congestion_speed_kph) << i;
+    EXPECT_EQ(r.cells[i].jam_density_vpkm_per_lane, s.cells[i].jam_density_vpkm_per_lane) << i;
+    EXPECT_EQ(r.cells[i].capacity_drop, s.cells[i].capacity_drop) << i;
+  }
+  auto same_profile = [](const Profile& p, const Profile& q) {
+    EXPECT_EQ(p.start_s, q.start_s);
+    EXPECT_EQ(p.dt_s, q.dt_s);
+    EXPECT_EQ(p.values, q.values);
+  };
+  same_profile(r.mainline_demand_vph, s.mainline_demand_vph);
+  ASSERT_EQ(r.on_ramps.size(), 2u);
+  for (std::size_t i = 0; i < 2; ++i) {
+    EXPECT_EQ(r.on_ramps[i].name, s.on_ramps[i].name);
+    EXPECT_EQ(r.on_ramps[i].cell, s.on_ramps[i].cell);
+    EXPECT_EQ(r.on_ramps[i].metered, s.on_ramps[i].metered);
+    EXPECT_EQ(r.on_ramps[i].capacity_vph, s.on_ramps[i].capacity_vph);
+    EXPECT_EQ(r.on_ramps[i].lanes, s.on_ramps[i].lanes);
+    EXPECT_EQ(r.on_ramps[i].queue_limit_veh, s.on_ramps[i].queue_limit_veh);
+    same_profile(r.on_ramps[i].demand_vph, s.on_ramps[i].demand_vph);
+  }
+  ASSERT_EQ(r.off_ramps.size(), 2u);
+  for (std::size_t i = 0; i < 2; ++i) {
+    EXPECT_EQ(r.off_ramps[i].name, s.off_ramps[i].name);
+    EXPECT_EQ(r.off_ramps[i].cell, s.off_ramps[i].cell);
+    EXPECT_EQ(r.off_ramps[i].capacity_vph, s.off_ramps[i].capacity_vph);
+    same_profile(r.off_ramps[i].split, s.off_ramps[i].split);
+  }
+}
+
+TEST(ScenarioYaml, UnknownKeyIsRejectedWithItsLine) {
+  const std::string e = load_error(std::string(kBase) +
+                                   "cells:\n"
+                                   "  - {length_m: 200, lenght_m: 3}\n"
+                                   "mainline_demand_vph: {values: [1]}\n");
+  EXPECT_NE(e.find("bad.yaml:5: cells[0].lenght_m: unknown key"), std::string::npos) << e;
+}
+
+TEST(ScenarioYaml, BadValuesNameFileLineAndKey) {
+  EXPECT_NE(load_error(std::string(kBase) + "cells:\n  - {length_m: -200}\n"
+                                            "mainline_demand_vph: {values: [1]}\n")
+                .find("bad.yaml:5: cells[0].length_m: expected a positive number, got \"-200\""),
+            std::string::npos);
+  EXPECT_NE(load_error(std::string(kBase) + "cells:\n  - {length_m: 200, lanes: zero}\n"
+                                            "mainline_demand_vph: {values: [1]}\n")
+                .find("bad.yaml:5: cells[0].lanes: expected a positive number, got \"zero\""),
+            std::string::npos);
+  const std::string neg = load_error(std::string(kBase) + "cells: [{length_m: 200}]\n"
+                                     "mainline_demand_vph: {values: [100, -5]}\n");
+  EXPECT_NE(neg.find("bad.yaml:5: mainline_demand_vph.values[1]: expected a non-negative number, got "
+                     "\"-5\""),
+            std::string::npos)
+      << neg;
+  const std::string nan = load_error(std::string(kBase) + "cells: [{length_m: 200}]\n"
+                                     "mainline_demand_vph: {values: [.nan]}\n");
+  EXPECT_NE(nan.find("mainline_demand_vph.values[0]: expected a non-negative number, got \".nan\""),
+            std::string::npos)
+      << nan;
+  const std::string split = load_error(std::string(kBase) + "cells: [{length_m: 200}]\n"
+                                       "mainline_demand_vph: {values: [1]}\n"
+                                       "off_ramps:\n  - {cell: 0, split: {values: [0.5, 1.5]}}\n");
+  EXPECT_NE(split.find("bad.yaml:7: off_ramps[0].split.values[1]: expected a number in [0, 1], "
+                       "got \"1.5\""),
+            std::string::npos)
+      << split;
+  const std::string range = load_error(std::string(kBase) + "cells: [{length_m: 200}]\n"
+                                       "mainline_demand_vph: {values: [1]}\n"
+                                       "on_ramps:\n  - {cell: 1, demand_vph: {values: [1]}}\n");
+  EXPECT_NE(range.find("bad.yaml:7: on_ramps[0].cell: expected an integer in [0, 0], got \"1\""),
+            std::string::npos)
+      << range;
+}
+
+TEST(ScenarioYaml, PhysicsAndCflViolations) {
+  // 90 km/h * 4 s = 100 m > 90 m cell.
+  const std::string cfl = load_error(std::string(kBase) + "cells:\n  - {length_m: 200}\n"
+                                     "  - {length_m: 90}\n"
+                                     "mainline_demand_vph: {values: [1]}\n");
+  EXPECT_NE(cfl.find("bad.yaml:6: cells[1]: CFL violated: at 90 km/h a vehicle moves 100 m in "
+                     "sim_dt_s = 4 s, more than the cell length 90 m"),
+            std::string::npos)
+      << cfl;
+  // Critical density 1800/90 = 20 veh/km/lane; a jam density of 15 is below it.
+  const std::string jam = load_error(std::string(kBase) +
+                                     "cells:\n  - {length_m: 200, jam_density_vpkm_per_lane: 15}\n"
+                                     "mainline_demand_vph: {values: [1]}\n");
+  EXPECT_NE(jam.find("bad.yaml:5: cells[0]: jam density 15 veh/km/lane is not above the critical "
+                     "density C/vf = 20 veh/km/lane"),
+            std::string::npos)
+      << jam;
+  const std::string drop = load_error(std::string(kBase) +
+                                      "cells:\n  - {length_m: 200, capacity_drop: 1}\n"
+                                      "mainline_demand_vph: {values: [1]}\n");
+  EXPECT_NE(drop.find("cells[0].capacity_drop: expected a number in [0, 1), got \"1\""),
+            std::string::npos)
+      << drop;
+}
+
+TEST(ScenarioYaml, StructuralErrors) {
+  EXPECT_NE(load_error(std::string(kBase) + "mainline_demand_vph: {values: [1]}\n")
+                .find("cells: missing mainline (give cells or links)"),
+            std::string::npos);
+  EXPECT_NE(load_error(std::string(kBase) + "cells: [{length_m: 200}]\n"
+                                            "links: [{length_m: 200}]\n"
+                                            "mainline_demand_vph: {values: [1]}\n")
+                .find("bad.yaml:5: links: give either cells or links, not both"),
+            std::string::npos);
+  EXPECT_NE(load_error(std::string(kBase) + "cells: [{length_m: 200}]\n")
+                .find("mainline_demand_vph: missing required section"),
+            std::string::npos);
+  EXPECT_NE(load_error(std::string(kBase) + "cells: [{length_m: 200}]\n"
+                                            "mainline_demand_vph: {dt_s: 300}\n")
+                .find("mainline_demand_vph: missing values (a list) or csv"),
+            std::string::npos);
+  write_file("short.csv", "a,b\n1,2\n");
+  const std::string col = load_error(std::string(kBase) + "cells: [{length_m: 200}]\n"
+                                     "mainline_demand_vph: {csv: short.csv, column: c}\n");
+  EXPECT_NE(col.find("mainline_demand_vph.column: no column \"c\" in "), std::string::npos) << col;
+  EXPECT_NE(col.find("short.csv (columns: a, b)"), std::string::npos) << col;
+  write_file("neg.csv", "a\n1\n-2\n");
+  const std::string negcsv = load_error(std::string(kBase) + "cells: [{length_m: 200}]\n"
+                                        "mainline_demand_vph: {csv: neg.csv, column: a}\n");
+  EXPECT_NE(negcsv.find("neg.csv: column \"a\" value 1 is -2, expected a non-negative number"),
+            std::string::npos)
+      << negcsv;
+  EXPECT_NE(load_error("cells: [\n").find("bad.yaml:"), std::string::npos);
+  EXPECT_NE(error_of([] { load_scenario_yaml("/nonexistent/x.yaml"); })
+                .find("/nonexistent/x.yaml: cannot open file"),
+            std::string::npos);
+}

@@ -1,0 +1,80 @@
+#pragma once
+// Diagonal Gaussian policy pi(a|s) = N(mu_theta(s), diag(exp(2 log_std))) (paper, "Neural
+// Networks for parametrized stochastic policies"; REFERENCE.md item 6: tanh MLP, state-
+// independent log-std initialised from the config). LibTorch 1.13 has no torch::distributions:
+// log-prob, entropy and KL are written out here.
+#include <torch/torch.h>
+
+#include <string>
+#include <vector>
+
+#include "agents/policies/policy_config.hpp"
+#include "core/env.hpp"
+#include "core/running_mean_std.hpp"
+#include "nets/conv1d_encoder.hpp"
+#include "nets/mlp.hpp"
+#include "nets/ramp_heads.hpp"
+
+namespace lwrl {
+
+struct GaussianDist {
+  torch::Tensor mean, log_std;  // both [B, A] (log_std expanded)
+};
+
+// Observations are normalised as (x - mean) / std, clipped to +-kObsClip.
+constexpr double kObsClip = 10.0;
+constexpr double kObsEps = 1e-8;
+
+class GaussianPolicyImpl : public torch::nn::Module {
+ public:
+  // InputError when the config does not fit the spec (e.g. conv without a [cells x features]
+  // observation or without one controlled cell per action element).
+  GaussianPolicyImpl(const PolicyConfig& cfg, const EnvSpec& spec);
+
+  // obs: raw env observations [B, obs_shape...] (float32), normalised inside with the running
+  // statistics (when normalize_obs). Policy space: the action box mapped affinely to [-1, 1]
+  // per element (identity where a bound is infinite).
+  GaussianDist dist(const torch::Tensor& obs);
+  torch::Tensor sample(const GaussianDist& d, at::Generator& gen);                 // [B, A]
+  static torch::Tensor log_prob(const GaussianDist& d, const torch::Tensor& a);    // [B]
+  static torch::Tensor entropy(const GaussianDist& d);                             // [B]
+  static torch::Tensor kl(const GaussianDist& old_d, const GaussianDist& new_d);   // [B]
+  torch::Tensor mean_action(const torch::Tensor& obs);         // [B, A], policy space, no grad
+  torch::Tensor to_env_action(const torch::Tensor& a) const;   // policy space -> env units, clipped
+  torch::Tensor regularizer();  // scalar: the MWR penalty (mwr heads) or 0
+  void update_normalizer(const torch::Tensor& obs);  // adds a batch [B, obs_shape...]
+  // Normalised observations as dist() sees them, [B, obs_size] (e.g. for baselines).
+  torch::Tensor normalize(const torch::Tensor& obs) const;
+  // Everything the optimisers update, W_0 of mwr heads included (only the penalty moves it).
+  std::vector<torch::Tensor> trainable_parameters();
+
+  const EnvSpec& spec() const { return spec_; }
+  const PolicyConfig& config() const { return cfg_; }
+  const RunningMeanStd& obs_stats() const { return rms_; }
+  void set_obs_stats(const RunningMeanStd& rms);  // replaces the statistics (e.g. MPI-merged)
+
+  // The networks (exactly one of mlp / encoder+heads is set) and the normalisation buffers, for
+  // the TorchScript export.
+  Mlp mlp{nullptr};
+  Conv1dEncoder encoder{nullptr};
+  RampHeads heads{nullptr};
+  torch::Tensor log_std;  // [A], undefined with per-ramp log-std heads
+  torch::Tensor obs_mean, obs_std;  // [obs_size] buffers, from the running statistics
+  torch::Tensor act_scale, act_offset, act_low, act_high;  // [A] buffers
+
+ private:
+  void refresh_obs_buffers();
+  PolicyConfig cfg_;
+  EnvSpec spec_;
+  RunningMeanStd rms_;
+  int64_t obs_size_, act_size_;
+};
+TORCH_MODULE(GaussianPolicy);
+
+// Serialisation of everything (parameters, log-std, normaliser statistics) to bytes and back,
+// for checkpoints. A foreign or corrupt blob, or one from a differently shaped policy, is an
+// InputError naming `what`.
+std::string policy_to_bytes(GaussianPolicy& p);
+void policy_from_bytes(GaussianPolicy& p, const std::string& bytes, const std::string& what);
+
+}  // namespace lwrl

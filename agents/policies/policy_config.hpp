@@ -1,0 +1,27 @@
+#pragma once
+// The experiment's `policy:` section (paper, "Neural Networks for parametrized stochastic
+// policies" and "Mutual Weight Regularization"; REFERENCE.md items 1 and 6).
+#include <string>
+#include <vector>
+
+#include "core/config.hpp"
+
+namespace lwrl {
+
+struct PolicyConfig {
+  std::string network = "mlp";  // "mlp" | "conv"
+  std::vector<int> hidden = {32, 32};
+  std::string activation = "tanh";                                // mlp and conv
+  std::vector<int> channels = {16, 16, 8}, kernels = {5, 5, 5};   // conv (3 layers)
+  std::string heads = "shared";  // "shared" | "independent" | "mwr"  (conv only)
+  double mwr_alpha = 1.0;
+  double init_log_std = 0.0, min_log_std = -5.0;
+  // conv only: true -> each ramp head also outputs a state-dependent log-std (same sharing as
+  // the mean); false -> a state-independent log-std parameter per action element.
+  bool per_ramp_log_std = false;
+  bool normalize_obs = true;
+  double last_layer_scale = 0.01;  // initial output-layer weights x this: means start near 0
+  static PolicyConfig read(const Config& section);  // defaults for every key
+};
+
+}  // namespace lwrl

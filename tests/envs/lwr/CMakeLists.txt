@@ -1,0 +1,5 @@
+foreach(t fundamental_diagram riemann godunov)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/test_${t}.cpp)
+    lwrl_test(test_${t} SOURCES test_${t}.cpp LIBS lwrl_lwr)
+  endif()
+endforeach()

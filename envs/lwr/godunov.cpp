@@ -115,6 +115,10 @@ void Godunov::demand_supply() {
       const double k = vf[i] / rj[i];
       d[i] = std::min(k * lo * (rj[i] - lo), qm[i]);
       s[i] = std::min(k * hi * (rj[i] - hi), qm[i]);
+    } else if (p_ == 2.0) {  // the default smooth diagram: no pow() in the inner loop
+      const double lo = std::min(r, rc[i]) / rj[i], hi = std::max(r, rc[i]) / rj[i];
+      d[i] = std::min(vf[i] * rj[i] * lo * (1.0 - lo * lo), qm[i]);
+      s[i] = std::min(vf[i] * rj[i] * hi * (1.0 - hi * hi), qm[i]);
     } else {
       const double lo = std::min(r, rc[i]), hi = std::max(r, rc[i]);
       d[i] = std::min(vf[i] * lo * (1.0 - std::pow(lo / rj[i], p_)), qm[i]);

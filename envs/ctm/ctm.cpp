@@ -1,0 +1,277 @@
+// Cell Transmission Model step (REFERENCE.md item 3; Daganzo's CTM with BeATS' proportional
+// node model). Units inside: vehicles and vehicles per step.
+#include "envs/ctm/ctm.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include "core/error.hpp"
+
+namespace lwrl {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+[[noreturn]] void bad(const Scenario& s, const std::string& what) {
+  throw InputError("scenario '" + s.name + "': " + what);
+}
+
+bool finite_non_negative(const Profile& p, double hi = kInf) {
+  for (double v : p.values)
+    if (!std::isfinite(v) || v < 0 || v > hi) return false;
+  return std::isfinite(p.dt_s) && p.dt_s > 0 && std::isfinite(p.start_s);
+}
+
+void validate(const Scenario& s) {
+  if (s.cells.empty()) bad(s, "no mainline cells");
+  if (!(s.sim_dt_s > 0) || !std::isfinite(s.sim_dt_s))
+    bad(s, "sim_dt_s must be a positive number, got " + std::to_string(s.sim_dt_s));
+  for (std::size_t i = 0; i < s.cells.size(); ++i) {
+    const Cell& c = s.cells[i];
+    const std::string at = "cell " + std::to_string(i) + ": ";
+    if (!(c.length_m > 0) || !std::isfinite(c.length_m)) bad(s, at + "length_m must be positive");
+    if (!(c.lanes > 0) || !std::isfinite(c.lanes)) bad(s, at + "lanes must be positive");
+    if (!(c.capacity_vph_per_lane > 0) || !std::isfinite(c.capacity_vph_per_lane))
+      bad(s, at + "capacity must be positive");
+    if (!(c.free_flow_speed_kph > 0) || !std::isfinite(c.free_flow_speed_kph))
+      bad(s, at + "free-flow speed must be positive");
+    if (!(c.congestion_speed_kph > 0) || !std::isfinite(c.congestion_speed_kph))
+      bad(s, at + "congestion wave speed must be positive");
+    if (!(c.capacity_drop >= 0 && c.capacity_drop < 1))
+      bad(s, at + "capacity_drop must be in [0, 1)");
+    if (!std::isfinite(c.jam_density()) || c.jam_density() <= c.critical_density())
+      bad(s, at + "jam density " + std::to_string(c.jam_density()) +
+                 " veh/km/lane must be above the critical density " +
+                 std::to_string(c.critical_density()));
+    // With a given jam density the congested branch is w = C / (k_jam - k_c).
+    const double w_kph = c.capacity_vph_per_lane / (c.jam_density() - c.critical_density());
+    const double max_speed_mps = std::max(c.free_flow_speed_kph, w_kph) / 3.6;
+    if (s.sim_dt_s * max_speed_mps > c.length_m * (1 + 1e-12))
+      bad(s, at + "CFL condition violated: dt " + std::to_string(s.sim_dt_s) + " s > L/v = " +
+                 std::to_string(c.length_m / max_speed_mps) + " s");
+  }
+  if (!finite_non_negative(s.mainline_demand_vph))
+    bad(s, "mainline demand must be finite, non-negative values with dt_s > 0");
+  for (std::size_t j = 0; j < s.on_ramps.size(); ++j) {
+    const OnRamp& r = s.on_ramps[j];
+    const std::string at = "on-ramp " + std::to_string(j) + " ('" + r.name + "'): ";
+    if (r.cell < 0 || r.cell >= static_cast<int>(s.cells.size()))
+      bad(s, at + "cell " + std::to_string(r.cell) + " is outside the mainline");
+    if (!(r.capacity_vph > 0)) bad(s, at + "capacity_vph must be positive");
+    if (!(r.queue_limit_veh >= 0)) bad(s, at + "queue_limit_veh must be non-negative");
+    if (!finite_non_negative(r.demand_vph))
+      bad(s, at + "demand must be finite, non-negative values with dt_s > 0");
+  }
+  for (std::size_t j = 0; j < s.off_ramps.size(); ++j) {
+    const OffRamp& r = s.off_ramps[j];
+    const std::string at = "off-ramp " + std::to_string(j) + " ('" + r.name + "'): ";
+    if (r.cell < 0 || r.cell >= static_cast<int>(s.cells.size()))
+      bad(s, at + "cell " + std::to_string(r.cell) + " is outside the mainline");
+    if (!(r.capacity_vph > 0)) bad(s, at + "capacity_vph must be positive");
+    if (!finite_non_negative(r.split, 1.0))
+      bad(s, at + "split ratios must be in [0, 1] (fill -1 entries before simulating)");
+  }
+}
+
+}  // namespace
+
+Ctm::Ctm(const Scenario& s) {
+  validate(s);
+  dt_s_ = s.sim_dt_s;
+  const std::size_t N = s.cells.size();
+  for (const Cell& c : s.cells) {
+    const double L_km = c.length_m / 1000.0, h = dt_s_ / 3600.0;
+    const double kc = c.critical_density(), kj = c.jam_density();
+    const double w_kph = c.capacity_vph_per_lane / (kj - kc);
+    vf_frac_.push_back(c.free_flow_speed_kph * h / L_km);
+    w_frac_.push_back(w_kph * h / L_km);
+    cap_.push_back(c.capacity_vph_per_lane * c.lanes * h);
+    cap_dropped_.push_back(cap_.back() * (1 - c.capacity_drop));
+    ncrit_.push_back(kc * c.lanes * L_km);
+    njam_.push_back(kj * c.lanes * L_km);
+    length_m_.push_back(c.length_m);
+    tff_s_.push_back(c.length_m / (c.free_flow_speed_kph / 3.6));
+  }
+  n_.assign(N, 0.0);
+  send_.assign(N, 0.0);
+  recv_.assign(N, 0.0);
+  in_.assign(N, 0.0);
+  out_.assign(N, 0.0);
+  out_vph_.assign(N, 0.0);
+  on_ramps_ = s.on_ramps;
+  off_ramps_ = s.off_ramps;
+  // The node layout needs the ramps ordered by cell (Scenario's contract).
+  for (std::size_t j = 1; j < on_ramps_.size(); ++j)
+    if (on_ramps_[j].cell < on_ramps_[j - 1].cell)
+      bad(s, "on-ramp " + std::to_string(j) + " is out of cell order");
+  for (std::size_t j = 1; j < off_ramps_.size(); ++j)
+    if (off_ramps_[j].cell < off_ramps_[j - 1].cell)
+      bad(s, "off-ramp " + std::to_string(j) + " is out of cell order");
+  for (const OnRamp& r : on_ramps_) {
+    on_cell_.push_back(r.cell);
+    on_metered_.push_back(r.metered ? 1 : 0);
+    on_cap_.push_back(r.capacity_vph * dt_s_ / 3600.0);
+    on_limit_.push_back(r.queue_limit_veh);
+  }
+  queue_.assign(on_ramps_.size(), 0.0);
+  on_send_.assign(on_ramps_.size(), 0.0);
+  on_flow_vph_.assign(on_ramps_.size(), 0.0);
+  for (const OffRamp& r : off_ramps_) {
+    off_cell_.push_back(r.cell);
+    off_cap_.push_back(r.capacity_vph * dt_s_ / 3600.0);
+  }
+  off_split_.assign(off_ramps_.size(), 0.0);
+  off_flow_vph_.assign(off_ramps_.size(), 0.0);
+  mainline_demand_ = s.mainline_demand_vph;
+  demand_factor_.assign(1 + on_ramps_.size(), 1.0);
+  // Nodes that need the full node model: the boundaries and those with ramps.
+  std::size_t a = 0, b = 0;
+  for (std::size_t i = 0; i <= N; ++i) {
+    Node node{static_cast<int>(i), static_cast<int>(a), 0, static_cast<int>(b), 0};
+    while (a < on_cell_.size() && on_cell_[a] == static_cast<int>(i)) ++a;
+    while (b < off_cell_.size() && off_cell_[b] == static_cast<int>(i) - 1) ++b;
+    node.on_end = static_cast<int>(a);
+    node.off_end = static_cast<int>(b);
+    if (i == 0 || i == N || node.on_end > node.on_begin || node.off_end > node.off_begin)
+      special_.push_back(node);
+  }
+  reset();
+}
+
+void Ctm::reset() {
+  std::fill(n_.begin(), n_.end(), 0.0);
+  std::fill(queue_.begin(), queue_.end(), 0.0);
+  std::fill(on_flow_vph_.begin(), on_flow_vph_.end(), 0.0);
+  std::fill(off_flow_vph_.begin(), off_flow_vph_.end(), 0.0);
+  std::fill(out_vph_.begin(), out_vph_.end(), 0.0);
+  upstream_queue_ = 0;
+  totals_ = CtmTotals{};
+}
+
+void Ctm::set_demand_factors(span<const double> factors) {
+  if (factors.size() != demand_factor_.size())
+    throw InputError("Ctm::set_demand_factors: expected " + std::to_string(demand_factor_.size()) +
+                     " factors (mainline + on-ramps), got " + std::to_string(factors.size()));
+  for (std::size_t k = 0; k < factors.size(); ++k) {
+    if (!(factors[k] >= 0) || !std::isfinite(factors[k]))
+      throw InputError("Ctm::set_demand_factors: factor " + std::to_string(k) +
+                       " must be finite and non-negative");
+    demand_factor_[k] = factors[k];
+  }
+}
+
+double Ctm::vehicles_on_cells() const {
+  double s = 0;
+  for (double v : n_) s += v;
+  return s;
+}
+
+double Ctm::vehicles_in_queues() const {
+  double s = upstream_queue_;
+  for (double v : queue_) s += v;
+  return s;
+}
+
+void Ctm::step(double t_s, span<const double> rate_vph) {
+  const std::size_t N = n_.size(), R = queue_.size();
+  const double h = dt_s_ / 3600.0;
+  const double* n = n_.data();
+  // Queue time is counted on the state at the start of the step (like the cells below).
+  totals_.veh_s_queue += vehicles_in_queues() * dt_s_;
+
+  // Sending and receiving of every cell (vehicles per step).
+  for (std::size_t i = 0; i < N; ++i) {
+    const double cap = n[i] > ncrit_[i] ? cap_dropped_[i] : cap_[i];
+    send_[i] = std::min(vf_frac_[i] * n[i], cap);
+    recv_[i] = std::min(w_frac_[i] * (njam_[i] - n[i]), cap_[i]);
+  }
+  // Sources: demand arrives into the queues; a ramp sends its queue, limited by its capacity
+  // and by the meter.
+  const double up_arrival = mainline_demand_.at(t_s) * demand_factor_[0] * h;
+  totals_.demand_veh += up_arrival;
+  upstream_queue_ += up_arrival;
+  for (std::size_t j = 0; j < R; ++j) {
+    const double arrival = on_ramps_[j].demand_vph.at(t_s) * demand_factor_[1 + j] * h;
+    totals_.demand_veh += arrival;
+    queue_[j] += arrival;
+    double s = std::min(queue_[j], on_cap_[j]);
+    if (on_metered_[j] && j < rate_vph.size()) {
+      const double r = rate_vph[j];
+      if (!(r >= 0)) s = 0;  // negative (or NaN) rate: closed
+      else if (r * h < s) s = r * h;
+    }
+    on_send_[j] = s;
+  }
+  for (std::size_t j = 0; j < off_split_.size(); ++j)
+    off_split_[j] = off_ramps_[j].split.at(t_s);
+
+  // Plain nodes (one input, one output): the flow is min(sending, receiving).
+  for (std::size_t i = 1; i < N; ++i) {
+    const double f = std::min(send_[i - 1], recv_[i]);
+    out_[i - 1] = f;
+    in_[i] = f;
+  }
+  // Nodes with ramps and the boundaries: the proportional node model.
+  for (const Node& nd : special_) {
+    const std::size_t i = static_cast<std::size_t>(nd.index);
+    const double up_send = i == 0 ? upstream_queue_ : send_[i - 1];
+    double beta_main = 1.0;
+    for (int o = nd.off_begin; o < nd.off_end; ++o) beta_main -= off_split_[o];
+    beta_main = std::max(beta_main, 0.0);
+    double ramp_send = 0;
+    for (int j = nd.on_begin; j < nd.on_end; ++j) ramp_send += on_send_[j];
+    const double main_demand = up_send * beta_main + ramp_send;
+    const double main_supply = i < N ? recv_[i] : kInf;
+    const double main_ratio = main_demand > main_supply ? main_demand / main_supply : 1.0;
+    double up_ratio = beta_main > 0 ? main_ratio : 1.0;
+    for (int o = nd.off_begin; o < nd.off_end; ++o) {
+      const double d = up_send * off_split_[o];
+      if (off_split_[o] > 0 && d > off_cap_[o]) up_ratio = std::max(up_ratio, d / off_cap_[o]);
+    }
+    const double up_flow = up_send > 0 ? up_send / up_ratio : 0.0;
+    double into_main = up_flow * beta_main;
+    for (int o = nd.off_begin; o < nd.off_end; ++o) {
+      const double f = up_flow * off_split_[o];
+      off_flow_vph_[o] = f / h;
+      totals_.exited_offramp_veh += f;
+    }
+    for (int j = nd.on_begin; j < nd.on_end; ++j) {
+      const double f = on_send_[j] > 0 ? on_send_[j] / main_ratio : 0.0;
+      queue_[j] -= f;
+      on_flow_vph_[j] = f / h;
+      into_main += f;
+    }
+    if (i == 0) upstream_queue_ -= up_flow;
+    else out_[i - 1] = up_flow;
+    if (i < N) in_[i] = into_main;
+    else totals_.exited_end_veh += into_main;
+  }
+  // Bounded ramp queues spill back the excess (recorded, removed from the system).
+  for (std::size_t j = 0; j < R; ++j) {
+    if (queue_[j] < 0) queue_[j] = 0;  // rounding only: flow <= queue by construction
+    if (queue_[j] > on_limit_[j]) {
+      const double spill = queue_[j] - on_limit_[j];
+      totals_.spilled_veh += spill;
+      queue_[j] = on_limit_[j];
+    }
+  }
+  if (upstream_queue_ < 0) upstream_queue_ = 0;
+  totals_.entered_veh = totals_.demand_veh - totals_.spilled_veh;
+  // Conservation update and the time / distance integrals.
+  double veh = 0, veh_m = 0, veh_s_ff = 0;
+  for (std::size_t i = 0; i < N; ++i) {
+    veh += n_[i];
+    const double moved = 0.5 * (in_[i] + out_[i]);
+    veh_m += moved * length_m_[i];
+    veh_s_ff += moved * tff_s_[i];
+    n_[i] += in_[i] - out_[i];
+    out_vph_[i] = out_[i] / h;
+  }
+  totals_.veh_s_mainline += veh * dt_s_;
+  totals_.veh_m += veh_m;
+  totals_.veh_s_free_flow += veh_s_ff;
+}
+
+}  // namespace lwrl

@@ -1,0 +1,100 @@
+#pragma once
+// Cell Transmission Model of a freeway corridor as BeATS / OTM implement it (REFERENCE.md
+// item 3): per-cell sending min(vf n, F) (F lowered by the capacity drop when the cell is
+// congested) and receiving min(w (n_jam - n), F); at every node the "proportional" model
+// (each input's demand divided by the largest max(demand_out / supply_out, 1) over the outputs
+// it feeds); on-ramps are queues that take their whole demand and whose outflow the meter
+// limits; off-ramps take a time-varying fraction of their cell's outflow.
+//
+// Layout: node i (0..N) sits upstream of cell i; its inputs are cell i-1 (the upstream
+// boundary queue for i = 0) and the on-ramps of cell i; its outputs are cell i (the exit for
+// i = N, unlimited supply) and the off-ramps of cell i-1. State lives in contiguous arrays and
+// step() does not allocate.
+#include <cstdint>
+#include <vector>
+
+#include "core/span.hpp"
+#include "envs/scenario/scenario.hpp"
+
+namespace lwrl {
+
+// Running totals since the last reset() (vehicles, vehicle-seconds, vehicle-metres).
+struct CtmTotals {
+  double demand_veh = 0;        // vehicles that arrived at the sources (mainline + ramps)
+  double entered_veh = 0;       // arrived and not spilled back (= demand - spilled)
+  double spilled_veh = 0;       // ramp demand refused because the queue was at its limit
+  double exited_end_veh = 0;    // left through the downstream end of the last cell
+  double exited_offramp_veh = 0;
+  double veh_s_mainline = 0;    // integral of vehicles on the cells
+  double veh_s_queue = 0;       // integral of vehicles in the ramp and upstream queues
+  double veh_m = 0;             // distance travelled on the cells
+  double veh_s_free_flow = 0;   // free-flow time of that distance (for delay)
+  double exited_veh() const { return exited_end_veh + exited_offramp_veh; }
+};
+
+class Ctm {
+ public:
+  // Validates the scenario (InputError naming the scenario and the cell / ramp index).
+  explicit Ctm(const Scenario& scenario);
+
+  // Empty network and queues, totals to zero.
+  void reset();
+  // Advances dt() seconds from time of day t_s. metering_rate_vph: one rate per on-ramp
+  // (scenario order) or empty for no metering; +inf, or >= the ramp capacity, or an
+  // unmetered ramp = not metered. Negative rates count as 0.
+  void step(double t_s, span<const double> metering_rate_vph);
+
+  // Multiplies the demand of each source: factors[0] the mainline, factors[1 + j] on-ramp j.
+  void set_demand_factors(span<const double> factors);
+
+  double dt() const { return dt_s_; }
+  std::size_t num_cells() const { return n_.size(); }
+  std::size_t num_on_ramps() const { return queue_.size(); }
+  std::size_t num_off_ramps() const { return off_cell_.size(); }
+
+  // State now.
+  span<const double> vehicles() const { return n_; }          // per cell
+  span<const double> queues() const { return queue_; }        // per on-ramp (veh)
+  double upstream_queue() const { return upstream_queue_; }   // mainline source queue (veh)
+  double vehicles_on_cells() const;
+  double vehicles_in_queues() const;
+  // Flows of the last step, veh/h.
+  span<const double> on_ramp_flow_vph() const { return on_flow_vph_; }
+  span<const double> off_ramp_flow_vph() const { return off_flow_vph_; }
+  span<const double> cell_outflow_vph() const { return out_vph_; }  // all that left each cell
+  const CtmTotals& totals() const { return totals_; }
+
+  // Per-cell parameters resolved in vehicles (all lanes) for controllers and observations.
+  double jam_vehicles(std::size_t cell) const { return njam_[cell]; }
+  double critical_vehicles(std::size_t cell) const { return ncrit_[cell]; }
+
+ private:
+  struct Node {
+    int index;                  // node i
+    int on_begin, on_end;       // on-ramps of cell i
+    int off_begin, off_end;     // off-ramps of cell i-1
+  };
+  double dt_s_;
+  // Cell parameters, per step and in vehicles: vf dt / L, w dt / L, capacity x dt (all lanes),
+  // the dropped capacity, critical and jam vehicles, length and free-flow time.
+  std::vector<double> vf_frac_, w_frac_, cap_, cap_dropped_, ncrit_, njam_, length_m_, tff_s_;
+  // Cell state and per-step work arrays.
+  std::vector<double> n_, send_, recv_, in_, out_, out_vph_;
+  // On-ramps.
+  std::vector<int> on_cell_;
+  std::vector<char> on_metered_;
+  std::vector<double> on_cap_, on_limit_, queue_, on_send_, on_flow_vph_;
+  // Off-ramps.
+  std::vector<int> off_cell_;
+  std::vector<double> off_cap_, off_split_, off_flow_vph_;
+  // Upstream boundary.
+  Profile mainline_demand_;
+  double upstream_queue_ = 0;
+  std::vector<double> demand_factor_;
+  std::vector<Node> special_;  // nodes 0, N and every node with a ramp
+  std::vector<OnRamp> on_ramps_;
+  std::vector<OffRamp> off_ramps_;
+  CtmTotals totals_;
+};
+
+}  // namespace lwrl

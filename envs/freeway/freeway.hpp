@@ -1,0 +1,85 @@
+#pragma once
+// The ramp-metering environment of the paper's I-210 experiment (REFERENCE.md item 1) on the
+// CTM (envs/ctm): observation [cells x 3] = (vehicles / jam vehicles of the cell; 1 if the cell
+// has an off-ramp; log(1 + queue) of the cell's on-ramps, 0 without), action = one metering
+// rate (veh/h) per metered on-ramp in [r_min, r_max], a decision every 32 s, a 4 h episode from
+// 12:00 after a 30 min unmetered warm-up, reward = vehicles that left the network in the last
+// decision interval / reward_scale (option: minus vht_weight x the vehicle-hours of that
+// interval).
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/config.hpp"
+#include "core/env.hpp"
+#include "core/rng.hpp"
+#include "envs/ctm/ctm.hpp"
+#include "envs/scenario/scenario.hpp"
+
+namespace lwrl {
+
+struct FreewayConfig {
+  std::string scenario = "i210e";     // "i210e", a scenario .yaml or a BeATS .xml
+  std::string scenario_base_dir = ".";
+  double start_s = 12.0 * 3600;       // control period start (time of day)
+  double warmup_s = 1800;             // unmetered warm-up before start_s, from an empty network
+  double duration_s = 4.0 * 3600;
+  double decision_dt_s = 32;          // a multiple of the scenario's sim_dt_s
+  std::vector<double> r_min_vph;      // per metered ramp; empty: 180 veh/h everywhere
+  std::vector<double> r_max_vph;      // per metered ramp; empty: each ramp's capacity
+  std::string reward = "outflow";     // "outflow" | "outflow_minus_vht"
+  // Per-step rewards are O(1): outflow in vehicles per decision / reward_scale (about 100
+  // vehicles leave the built-in corridor every 32 s at the peak).
+  double reward_scale = 100;
+  double vht_weight = 1;              // vehicles per vehicle-hour, for outflow_minus_vht
+  // Per-episode multiplicative demand noise: every source's profile x exp(sd x N(0,1)), plus a
+  // common day factor exp(sd x N(0,1)), drawn from the reset seed. 0 = deterministic demand.
+  double demand_noise = 0.02;
+  static FreewayConfig read(const Config& env);
+};
+
+class Freeway : public Env {
+ public:
+  Freeway(const FreewayConfig& config, Scenario scenario);
+
+  const EnvSpec& spec() const override { return spec_; }
+  void reset(uint64_t seed, span<float> obs) override;
+  StepResult step(span<const float> action, span<float> obs) override;
+  // Over the control period only (not the warm-up); US units.
+  TrafficMetrics metrics() const override;
+  // Density of every cell now in veh/mi/lane.
+  span<const double> densities() const override { return density_vpmpl_; }
+
+  const Ctm& ctm() const { return ctm_; }
+  const Scenario& scenario() const { return scenario_; }
+  const FreewayConfig& config() const { return config_; }
+  // Index (in scenario().on_ramps) of the on-ramp of each action element.
+  const std::vector<int>& metered_ramps() const { return metered_; }
+  double time_s() const { return t_s_; }  // time of day now
+  // The rate applied to each action element during the last decision (veh/h).
+  span<const double> applied_rate_vph() const { return applied_; }
+
+ private:
+  void write_obs(span<float> obs);
+  void advance(double seconds, bool metered);
+
+  FreewayConfig config_;
+  Scenario scenario_;
+  Ctm ctm_;
+  EnvSpec spec_;
+  std::vector<int> metered_;
+  std::vector<double> rate_vph_;    // per on-ramp (+inf = not metered)
+  std::vector<double> applied_;     // per action element
+  std::vector<double> factors_;     // demand factors for the Ctm
+  std::vector<double> density_vpmpl_, jam_inv_, to_vpmpl_;
+  std::vector<float> offramp_flag_;
+  Rng rng_;
+  CtmTotals start_totals_;
+  double t_s_ = 0;
+  int steps_ = 0, sim_per_decision_ = 8;
+};
+
+// Resolves config.scenario (resolve_scenario) and builds the env.
+std::unique_ptr<Freeway> make_freeway(const FreewayConfig& config);
+
+}  // namespace lwrl

@@ -7,9 +7,19 @@
 
 namespace lwrl {
 
+// How the mainline is cut into cells.
+//   uniform:  max(ceil(total length / cell_length_m), number of links) equal cells over the
+//             whole mainline (on 210E: 167 cells of 198.8 m, the paper's grid); a cell takes the lanes and fundamental
+//             diagram of the link that covers most of it, a ramp attaches at the cell boundary
+//             nearest to its node.
+//   per_link: each link cut into round(length / cell_length_m) equal cells (at least 1) with its
+//             own lanes and diagram; ramps exactly at link boundaries (on 210E: 138 cells).
+enum class BeatsRegrid { uniform, per_link };
+
 struct BeatsImportOptions {
   double cell_length_m = 200.0;
   double sim_dt_s = 4.0;
+  BeatsRegrid regrid = BeatsRegrid::uniform;
 };
 
 // Errors (unreadable or malformed XML, missing links, bad units...) are InputError naming the

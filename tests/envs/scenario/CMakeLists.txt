@@ -1,1 +1,6 @@
 lwrl_test(test_scenario_yaml SOURCES test_scenario_yaml.cpp LIBS lwrl_scenario)
+lwrl_test(test_beats_import SOURCES test_beats_import.cpp LIBS lwrl_scenario)
+# resolve_scenario calls builtin_i210e (envs/scenario/builtin_i210e.cpp, another unit).
+if(EXISTS ${PROJECT_SOURCE_DIR}/envs/scenario/builtin_i210e.cpp)
+  lwrl_test(test_resolve SOURCES test_resolve.cpp LIBS lwrl_scenario)
+endif()

@@ -1,0 +1,330 @@
+// BeATS importer: the shared networks give the corridors read off their XML by hand (cell and
+// ramp counts, lengths, unit conversions, -1 split fill), 210E matches REFERENCE.md item 4, the
+// YAML form of an import loads back identical, and malformed files give their own message.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <unistd.h>
+
+#include "core/error.hpp"
+#include "envs/scenario/beats_import.hpp"
+#include "envs/scenario/yaml_io.hpp"
+
+using namespace lwrl;
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr double kMph_kph = 1.609344;
+
+// $LWRL_BEATS_DIR, else <source>/../shared/data/beats; empty when absent.
+std::string beats_dir() {
+  if (const char* d = std::getenv("LWRL_BEATS_DIR")) return d;
+  const fs::path p = fs::path(LWRL_SOURCE_DIR) / ".." / "shared" / "data" / "beats";
+  return fs::exists(p) ? p.lexically_normal().string() : "";
+}
+
+#define REQUIRE_BEATS(file)                                                              \
+  const std::string dir = beats_dir();                                                   \
+  if (dir.empty() || !fs::exists(fs::path(dir) / file))                                  \
+    GTEST_SKIP() << "BeATS files not found: set LWRL_BEATS_DIR or put them in "          \
+                    "<source>/../shared/data/beats";                                     \
+  const std::string path = (fs::path(dir) / file).string();
+
+BeatsImportOptions per_link() {
+  BeatsImportOptions o;
+  o.regrid = BeatsRegrid::per_link;
+  return o;
+}
+
+fs::path temp_dir() {
+  const fs::path d = fs::temp_directory_path() /
+                     ("lwrl_test_beats_import_" + std::to_string(::getpid()));
+  fs::create_directories(d);
+  return d;
+}
+
+std::string error_of(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+// A small SI corridor: links "id type begin end length_m" and extra XML after the network.
+std::string corridor_xml(const std::vector<std::string>& links, const std::string& extra = "",
+                         const std::string& units = "SI") {
+  std::string x = "<?xml version=\"1.0\"?>\n<scenario id=\"1\">\n<settings><units>" + units +
+                  "</units></settings>\n<NetworkSet><network id=\"1\">\n<LinkList>\n";
+  for (const std::string& l : links) {
+    std::istringstream is(l);
+    std::string id, type, b, e, len;
+    is >> id >> type >> b >> e >> len;
+    x += "<link id=\"" + id + "\" lanes=\"2\"" + (len == "-" ? "" : " length=\"" + len + "\"") +
+         "><begin node_id=\"" + b + "\"/><end node_id=\"" + e + "\"/><link_type name=\"" + type +
+         "\"/></link>\n";
+  }
+  x += "</LinkList>\n</network></NetworkSet>\n" + extra + "</scenario>\n";
+  return x;
+}
+
+std::string import_error(const std::string& xml) {
+  const std::string p = (temp_dir() / "bad.xml").string();
+  std::ofstream(p) << xml;
+  return error_of([&] { import_beats(p); });
+}
+
+const std::vector<std::string> kLine = {"1 Freeway 1 2 400", "2 Freeway 2 3 400",
+                                        "3 On-Ramp 9 2 100", "4 Off-Ramp 2 8 100"};
+
+}  // namespace
+
+TEST(BeatsImport, I210eHasThePaperGridAndReferenceValues) {
+  REQUIRE_BEATS("210E_generated.xml");
+  const Scenario s = import_beats(path);
+  ASSERT_EQ(s.cells.size(), 167u);
+  EXPECT_NEAR(s.length_m(), 20.63 * 1609.344, 10.0);  // 20.63 mi, REFERENCE.md item 4
+  EXPECT_EQ(s.on_ramps.size(), 29u);
+  EXPECT_EQ(s.off_ramps.size(), 25u);
+  double lanes_lo = 1e9, lanes_hi = 0, cap_lo = 1e9, cap_hi = 0;
+  for (const Cell& c : s.cells) {
+    EXPECT_NEAR(c.length_m, s.length_m() / 167, 1e-9);
+    lanes_lo = std::min(lanes_lo, c.lanes);
+    lanes_hi = std::max(lanes_hi, c.lanes);
+    cap_lo = std::min(cap_lo, c.capacity_vph_per_lane);
+    cap_hi = std::max(cap_hi, c.capacity_vph_per_lane);
+    EXPECT_EQ(c.jam_density_vpkm_per_lane, 0.0);  // none given: triangular
+  }
+  EXPECT_EQ(lanes_lo, 5);
+  EXPECT_EQ(lanes_hi, 8);
+  EXPECT_GE(cap_lo, 1470);
+  EXPECT_LE(cap_hi, 2187);
+  // First link: 5 lanes, capacity 2093 veh/h/lane, vf 65 mph, w 25 mph.
+  EXPECT_EQ(s.cells[0].lanes, 5);
+  EXPECT_EQ(s.cells[0].capacity_vph_per_lane, 2093);
+  EXPECT_NEAR(s.cells[0].free_flow_speed_kph, 65 * kMph_kph, 1e-9);
+  EXPECT_NEAR(s.cells[0].congestion_speed_kph, 25 * kMph_kph, 1e-9);
+  // Mainline demand (HOV + SOV): 5297 veh/h at 12:00, 6647 at 15:00, 7548.2 at 16:00.
+  EXPECT_EQ(s.mainline_demand_vph.values.size(), 288u);
+  EXPECT_NEAR(s.mainline_demand_vph.at(12 * 3600), 5297, 1e-9);
+  EXPECT_NEAR(s.mainline_demand_vph.at(15 * 3600), 6647, 1e-9);
+  EXPECT_NEAR(s.mainline_demand_vph.at(16 * 3600), 7548.2, 1e-9);
+  for (const OnRamp& r : s.on_ramps) {
+    EXPECT_TRUE(r.metered);  // no ActuatorSet: every on-ramp is a meter candidate
+    EXPECT_EQ(r.capacity_vph, 1900 * r.lanes);
+    EXPECT_EQ(r.demand_vph.values.size(), 288u);
+  }
+  for (std::size_t i = 1; i < s.on_ramps.size(); ++i)
+    EXPECT_LE(s.on_ramps[i - 1].cell, s.on_ramps[i].cell);
+  // Node 49322409: mainline split -1 (filled), off-ramp -121240605 starts at 0.02677.
+  const auto off = std::find_if(s.off_ramps.begin(), s.off_ramps.end(),
+                                [](const OffRamp& o) { return o.name == "off_-121240605"; });
+  ASSERT_NE(off, s.off_ramps.end());
+  EXPECT_NEAR(off->split.values[0], 0.02677, 1e-12);
+  EXPECT_NEAR(off->split.values[1], 0.03354, 1e-12);
+}
+
+TEST(BeatsImport, I210ePerLinkKeepsLinkBoundariesAndLaneMetres) {
+  REQUIRE_BEATS("210E_generated.xml");
+  const Scenario u = import_beats(path);
+  const Scenario s = import_beats(path, per_link());
+  // round(length / 200 m) per link, summed over the 135 links (hand count from the XML: 138).
+  EXPECT_EQ(s.cells.size(), 138u);
+  EXPECT_NEAR(s.length_m(), u.length_m(), 1e-6);
+  // Per link the lane-metres are kept exactly: compare with the uniform grid's total only
+  // roughly (it moves lane drops by up to half a cell), but the per-link one to the link sum.
+  double lane_m = 0;
+  for (const Cell& c : s.cells) lane_m += c.lanes * c.length_m;
+  double lane_m_uniform = 0;
+  for (const Cell& c : u.cells) lane_m_uniform += c.lanes * c.length_m;
+  EXPECT_NEAR(lane_m_uniform / lane_m, 1.0, 0.02);
+  EXPECT_EQ(s.on_ramps.size(), 29u);
+  EXPECT_EQ(s.off_ramps.size(), 25u);
+}
+
+TEST(BeatsImport, SmallNetworkSiUnitsAndFilledSplit) {
+  REQUIRE_BEATS("smallNetwork.xml");
+  const Scenario s = import_beats(path, per_link());
+  ASSERT_EQ(s.cells.size(), 3u);  // three Freeway links of 111.1775 m, one cell each
+  EXPECT_NEAR(s.length_m(), 3 * 111.1775, 1e-9);
+  EXPECT_NEAR(s.cells[0].capacity_vph_per_lane, 0.5 * 3600, 1e-9);   // 0.5 veh/s
+  EXPECT_NEAR(s.cells[0].free_flow_speed_kph, 26.8224 * 3.6, 1e-9);  // m/s -> km/h
+  EXPECT_NEAR(s.cells[0].congestion_speed_kph, 6.7056 * 3.6, 1e-9);
+  ASSERT_EQ(s.on_ramps.size(), 3u);
+  EXPECT_EQ(s.on_ramps[0].cell, 0);  // link -7 into node -1, the head
+  EXPECT_FALSE(s.on_ramps[0].metered);  // not in the ActuatorSet
+  EXPECT_NEAR(s.on_ramps[0].demand_vph.values[0], 0.1111 * 3600, 1e-9);
+  EXPECT_EQ(s.on_ramps[1].cell, 1);
+  EXPECT_TRUE(s.on_ramps[1].metered);
+  EXPECT_EQ(s.on_ramps[2].cell, 2);
+  ASSERT_EQ(s.off_ramps.size(), 1u);
+  EXPECT_EQ(s.off_ramps[0].cell, 0);  // leaves node -2 from link -1
+  // Only the mainline split 0.9 is given: the off-ramp gets the remaining 0.1.
+  EXPECT_NEAR(s.off_ramps[0].split.values[0], 0.1, 1e-12);
+  EXPECT_EQ(s.mainline_demand_vph.values, std::vector<double>{0.0});
+}
+
+TEST(BeatsImport, TestRmNetworks) {
+  REQUIRE_BEATS("test_rm_A.xml");
+  // A: Freeway 1 (200 m) -> 2 (304.8) -> 4 (304.8) -> 6 (304.8); per link 1+2+2+2 cells.
+  const Scenario a = import_beats(path, per_link());
+  ASSERT_EQ(a.cells.size(), 7u);
+  EXPECT_NEAR(a.length_m(), 200 + 3 * 304.8, 1e-9);
+  EXPECT_NEAR(a.cells[1].length_m, 152.4, 1e-9);
+  ASSERT_EQ(a.on_ramps.size(), 2u);
+  EXPECT_EQ(a.on_ramps[0].cell, 3);  // into link 4 at node 3
+  EXPECT_EQ(a.on_ramps[1].cell, 5);  // into link 6 at node 5
+  EXPECT_NEAR(a.on_ramps[0].capacity_vph, 1800, 1e-9);  // ramp FD speeds NaN, capacity given
+  ASSERT_EQ(a.off_ramps.size(), 1u);
+  EXPECT_EQ(a.off_ramps[0].cell, 2);  // leaves link 2's last cell
+  EXPECT_EQ(a.off_ramps[0].split.values.size(), 288u);
+  EXPECT_NEAR(a.off_ramps[0].split.values[0], 0.1, 1e-12);
+  EXPECT_EQ(a.mainline_demand_vph.values.size(), 288u);  // demand on the head Freeway link
+
+  const Scenario b = import_beats(dir + "/test_rm_B.xml", per_link());
+  ASSERT_EQ(b.on_ramps.size(), 2u);
+  EXPECT_EQ(b.on_ramps[0].cell, 1);  // B moves the first on-ramp to node 2
+  EXPECT_EQ(b.off_ramps[0].cell, 2);
+
+  // C: three 10 m links; the uniform grid keeps one cell per link (never fewer than links).
+  const Scenario c = import_beats(dir + "/test_rm_C.xml");
+  ASSERT_EQ(c.cells.size(), 3u);
+  EXPECT_NEAR(c.cells[0].length_m, 10, 1e-9);
+  EXPECT_EQ(c.on_ramps[0].cell, 0);
+  EXPECT_EQ(c.on_ramps[1].cell, 2);
+  EXPECT_EQ(c.off_ramps[0].cell, 0);
+  EXPECT_NEAR(c.off_ramps[0].split.values[0], 0.5, 1e-12);
+  EXPECT_NEAR(c.on_ramps[0].demand_vph.values[0], 360, 1e-9);  // 0.1 veh/s
+
+  const Scenario d = import_beats(dir + "/test_rm_D.xml", per_link());
+  ASSERT_EQ(d.cells.size(), 2u);
+  EXPECT_EQ(d.on_ramps[0].cell, 0);
+  EXPECT_EQ(d.on_ramps[1].cell, 1);
+  EXPECT_EQ(d.off_ramps[0].split.values[0], 0.0);
+}
+
+TEST(BeatsImport, WrittenYamlLoadsBackToTheSameScenario) {
+  REQUIRE_BEATS("210E_generated.xml");
+  const Scenario s = import_beats(path);
+  const std::string y = (temp_dir() / "i210e.yaml").string();
+  write_scenario_yaml(s, y);
+  const Scenario r = load_scenario_yaml(y);
+  EXPECT_EQ(r.name, s.name);
+  EXPECT_EQ(r.sim_dt_s, s.sim_dt_s);
+  ASSERT_EQ(r.cells.size(), s.cells.size());
+  for (std::size_t i = 0; i < s.cells.size(); ++i) {
+    EXPECT_EQ(r.cells[i].length_m, s.cells[i].length_m);
+    EXPECT_EQ(r.cells[i].lanes, s.cells[i].lanes);
+    EXPECT_EQ(r.cells[i].capacity_vph_per_lane, s.cells[i].capacity_vph_per_lane);
+    EXPECT_EQ(r.cells[i].free_flow_speed_kph, s.cells[i].free_flow_speed_kph);
+    EXPECT_EQ(r.cells[i].congestion_speed_kph, s.cells[i].congestion_speed_kph);
+  }
+  EXPECT_EQ(r.mainline_demand_vph.values, s.mainline_demand_vph.values);
+  ASSERT_EQ(r.on_ramps.size(), s.on_ramps.size());
+  for (std::size_t i = 0; i < s.on_ramps.size(); ++i) {
+    EXPECT_EQ(r.on_ramps[i].name, s.on_ramps[i].name);
+    EXPECT_EQ(r.on_ramps[i].cell, s.on_ramps[i].cell);
+    EXPECT_EQ(r.on_ramps[i].capacity_vph, s.on_ramps[i].capacity_vph);
+    EXPECT_EQ(r.on_ramps[i].demand_vph.values, s.on_ramps[i].demand_vph.values);
+  }
+  ASSERT_EQ(r.off_ramps.size(), s.off_ramps.size());
+  for (std::size_t i = 0; i < s.off_ramps.size(); ++i) {
+    EXPECT_EQ(r.off_ramps[i].cell, s.off_ramps[i].cell);
+    EXPECT_EQ(r.off_ramps[i].capacity_vph, s.off_ramps[i].capacity_vph);
+    EXPECT_EQ(r.off_ramps[i].split.values, s.off_ramps[i].split.values);
+  }
+}
+
+TEST(BeatsImport, SyntheticCorridorUsUnits) {
+  // 1 mile at 60 mph in US units: 1609.344 m, 96.56 km/h; 8 cells of ~201 m per link.
+  const std::string p = (temp_dir() / "us.xml").string();
+  std::ofstream(p) << corridor_xml(
+      {"1 Freeway 1 2 1", "2 Freeway 2 3 1", "0 Source 0 1 0.1", "3 On-Ramp 9 2 0.1",
+       "4 Off-Ramp 2 8 0.1"},
+      "<FundamentalDiagramSet><fundamentalDiagramProfile link_id=\"1\"><fundamentalDiagram "
+      "capacity=\"2000\" free_flow_speed=\"60\" congestion_speed=\"15\" jam_density=\"200\" "
+      "capacity_drop=\"100\"/></fundamentalDiagramProfile></FundamentalDiagramSet>"
+      "<DemandSet><demandProfile link_id_org=\"0\" dt=\"600\" start_time=\"3600\" knob=\"2\">"
+      "<demand vehicle_type_id=\"0\">100,200</demand><demand vehicle_type_id=\"1\">1000"
+      "</demand></demandProfile></DemandSet>"
+      "<SplitRatioSet><splitRatioProfile node_id=\"2\"><splitratio link_in=\"1\" link_out=\"2\">"
+      "-1</splitratio><splitratio link_in=\"1\" link_out=\"4\">0.25,-1</splitratio>"
+      "</splitRatioProfile></SplitRatioSet>",
+      "US");
+  const Scenario s = import_beats(p, per_link());
+  ASSERT_EQ(s.cells.size(), 16u);  // round(1609.344 / 200) = 8 per link
+  EXPECT_NEAR(s.cells[0].length_m, 1609.344 / 8, 1e-9);
+  EXPECT_NEAR(s.cells[0].free_flow_speed_kph, 60 * kMph_kph, 1e-9);
+  EXPECT_NEAR(s.cells[0].jam_density_vpkm_per_lane, 200 / kMph_kph, 1e-9);  // veh/mi -> veh/km
+  EXPECT_NEAR(s.cells[0].capacity_drop, 100.0 / 2000.0, 1e-12);
+  EXPECT_NEAR(s.cells[8].free_flow_speed_kph, 60 * kMph_kph, 1e-9);  // link 2: BeATS default
+  EXPECT_NEAR(s.cells[8].capacity_vph_per_lane, 2400, 1e-9);
+  // Source demand (HOV + SOV broadcast) times knob 2, from 01:00 in 10-minute steps.
+  EXPECT_EQ(s.mainline_demand_vph.values, (std::vector<double>{2200, 2400}));
+  EXPECT_EQ(s.mainline_demand_vph.start_s, 3600);
+  EXPECT_EQ(s.mainline_demand_vph.dt_s, 600);
+  ASSERT_EQ(s.on_ramps.size(), 1u);
+  EXPECT_EQ(s.on_ramps[0].cell, 8);
+  EXPECT_EQ(s.on_ramps[0].demand_vph.values, std::vector<double>{0.0});
+  ASSERT_EQ(s.off_ramps.size(), 1u);
+  EXPECT_EQ(s.off_ramps[0].cell, 7);
+  // 0.25 given, then both unknown: shared equally, 0.5.
+  EXPECT_EQ(s.off_ramps[0].split.values, (std::vector<double>{0.25, 0.5}));
+}
+
+TEST(BeatsImport, MalformedFilesGiveClearErrors) {
+  auto has = [](const std::string& e, const std::string& what) {
+    EXPECT_NE(e.find(what), std::string::npos) << "got: " << e << "\nwanted: " << what;
+  };
+  has(error_of([] { import_beats("/nonexistent/x.xml"); }), "/nonexistent/x.xml: cannot open file");
+  has(import_error("<?xml version=\"1.0\"?>\n<scenario>\n<settings>\n</scenario>\n"),
+      "bad.xml:4: malformed XML: ");
+  has(import_error("<?xml version=\"1.0\"?>\n<network/>\n"),
+      "bad.xml: not a BeATS scenario (no <scenario> root element)");
+  has(import_error(corridor_xml(kLine, "", "metric")), "<units>: expected US or SI, got \"metric\"");
+  has(import_error(corridor_xml({"1 Freeway 1 2 400", "2 Freeway 2 3 -"})),
+      "bad.xml:7: <link id=\"2\">: missing attribute length");
+  has(import_error(corridor_xml({"1 Freeway 1 2 400", "2 Street 2 3 400"})),
+      "<link_type>: link type \"Street\" is not supported");
+  has(import_error(corridor_xml({"1 Freeway 1 2 400", "2 Freeway 2 3 400", "3 Freeway 2 4 400"})),
+      "bad.xml: not a linear corridor: the mainline branches at node 2 into Freeway links 2, 3");
+  has(import_error(corridor_xml({"1 Freeway 1 2 400", "2 Freeway 5 6 400"})),
+      "not a linear corridor: the Freeway links form 2 separate chains, starting at links 1, 2");
+  has(import_error(corridor_xml({"1 Freeway 1 2 400", "2 Freeway 3 2 400"})),
+      "not a linear corridor: Freeway links 1, 2 merge at node 2");
+  has(import_error(corridor_xml({"1 Freeway 1 2 400", "2 Freeway 2 1 400"})),
+      "not a linear corridor: the Freeway links form a loop");
+  has(import_error(corridor_xml({"1 Freeway 1 2 400", "3 On-Ramp 9 7 100"})),
+      "<link id=\"3\">: on-ramp does not end on the mainline (node 7)");
+  has(import_error(corridor_xml({"1 Freeway 1 2 400", "3 Off-Ramp 1 7 100"})),
+      "<link id=\"3\">: off-ramp leaves at the upstream end of the mainline (node 1)");
+  has(import_error(corridor_xml(kLine, "<DemandSet><demandProfile link_id_org=\"3\" dt=\"300\">"
+                                       "<demand>10,abc</demand></demandProfile></DemandSet>")),
+      "<demand>: value 1: expected a number, got \"abc\"");
+  has(import_error(corridor_xml(kLine, "<DemandSet><demandProfile link_id_org=\"3\" dt=\"300\">"
+                                       "<demand>10,-4</demand></demandProfile></DemandSet>")),
+      "<demand>: value 1: expected a non-negative number");
+  has(import_error(corridor_xml(
+          kLine, "<SplitRatioSet><splitRatioProfile node_id=\"2\"><splitratio link_in=\"1\" "
+                 "link_out=\"4\">0.5</splitratio><splitratio link_in=\"1\" link_out=\"2\">0.75"
+                 "</splitratio></splitRatioProfile></SplitRatioSet>")),
+      "bad.xml: node 2: split ratios from link 1 sum to 1.25 > 1 at step 0");
+  has(import_error(corridor_xml(
+          kLine, "<SplitRatioSet><splitRatioProfile node_id=\"2\"><splitratio link_in=\"1\" "
+                 "link_out=\"4\">1.5</splitratio></splitRatioProfile></SplitRatioSet>")),
+      "<splitratio>: value 0 is 1.500000: expected a split ratio in [0, 1] or -1 (fill in)");
+  // 10 m links at the default 60 mph (26.8 m/s): 107 m per 4 s step.
+  has(import_error(corridor_xml({"1 Freeway 1 2 10", "2 Freeway 2 3 10"})),
+      "cell 0 of the re-gridded mainline: CFL violated");
+  has(import_error(corridor_xml(
+          kLine, "<FundamentalDiagramSet><fundamentalDiagramProfile link_id=\"2\">"
+                 "<fundamentalDiagram capacity=\"fast\"/></fundamentalDiagramProfile>"
+                 "</FundamentalDiagramSet>")),
+      "<fundamentalDiagram>: attribute capacity: expected a number, got \"fast\"");
+}

@@ -45,4 +45,21 @@ BENCHMARK(BM_godunov)
     ->Args({1000, 1, 1})
     ->Args({30, 0, 1});
 
+
+// One default Bay Bridge episode (240 decisions x 2 substeps x 20 cells); target < 1 ms.
+#include "envs/bay_bridge/bay_bridge.hpp"
+namespace {
+void BM_bay_bridge_episode(benchmark::State& state) {
+  lwrl::BayBridge env{lwrl::BayBridgeConfig{}};
+  std::vector<float> obs(env.spec().obs_size()), act(1, 6000.0f);
+  uint64_t seed = 0;
+  for (auto _ : state) {
+    env.reset(seed++, obs);
+    while (!env.step(act, obs).done()) {}
+    benchmark::DoNotOptimize(obs.data());
+  }
+}
+}  // namespace
+BENCHMARK(BM_bay_bridge_episode)->Unit(benchmark::kMicrosecond);
+
 BENCHMARK_MAIN();

@@ -33,9 +33,7 @@ bool is_mainline(const BeatsLink& l) { return l.type == "Freeway" || l.type == "
 
 class Importer {
  public:
-  Importer(const BeatsNetwork& net, const BeatsImportOptions& opt) : net_(net), opt_(opt) {
-    for (const BeatsLink& l : net_.links) by_id_[l.id] = &l;
-  }
+  Importer(const BeatsNetwork& net, const BeatsImportOptions& opt) : net_(net), opt_(opt) {}
 
   Scenario run() {
     if (!(opt_.cell_length_m > 0) || !(opt_.sim_dt_s > 0))
@@ -355,7 +353,6 @@ class Importer {
 
   const BeatsNetwork& net_;
   const BeatsImportOptions& opt_;
-  std::map<std::string, const BeatsLink*> by_id_;
   std::vector<const BeatsLink*> chain_;
   std::map<std::string, double> node_x_;        // mainline node -> position (m)
   std::map<std::string, int> node_boundary_;    // mainline node -> cell boundary index

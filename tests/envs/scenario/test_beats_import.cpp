@@ -41,11 +41,17 @@ BeatsImportOptions per_link() {
   return o;
 }
 
+// A per-process scratch folder, removed when the test program ends.
 fs::path temp_dir() {
-  const fs::path d = fs::temp_directory_path() /
-                     ("lwrl_test_beats_import_" + std::to_string(::getpid()));
-  fs::create_directories(d);
-  return d;
+  static const struct Dir {
+    fs::path p = fs::temp_directory_path() / ("lwrl_test_beats_import_" + std::to_string(::getpid()));
+    Dir() { fs::create_directories(p); }
+    ~Dir() {
+      std::error_code ec;
+      fs::remove_all(p, ec);
+    }
+  } dir;
+  return dir.p;
 }
 
 std::string error_of(const std::function<void()>& f) {

@@ -28,6 +28,13 @@ TEST(ResolveScenario, YamlRelativeToBaseDir) {
   EXPECT_EQ(s.cells.size(), 2u);
   EXPECT_DOUBLE_EQ(s.length_m(), 500.0);
   EXPECT_EQ(s.name, "two");
+  struct Cleanup {
+    fs::path p;
+    ~Cleanup() {
+      std::error_code ec;
+      fs::remove_all(p, ec);
+    }
+  } cleanup{d};
   // An .xml goes to the importer (its own error for a missing file).
   try {
     resolve_scenario("missing.xml", d.string());

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <unistd.h>
 
 #include "core/error.hpp"
 #include "envs/scenario/yaml_io.hpp"
@@ -15,11 +16,17 @@ namespace fs = std::filesystem;
 
 namespace {
 
+// A per-process scratch folder, removed when the test program ends.
 fs::path temp_dir() {
-  const fs::path d = fs::temp_directory_path() /
-                     ("lwrl_test_scenario_yaml_" + std::to_string(::getpid()));
-  fs::create_directories(d);
-  return d;
+  static const struct Dir {
+    fs::path p = fs::temp_directory_path() / ("lwrl_test_scenario_yaml_" + std::to_string(::getpid()));
+    Dir() { fs::create_directories(p); }
+    ~Dir() {
+      std::error_code ec;
+      fs::remove_all(p, ec);
+    }
+  } dir;
+  return dir.p;
 }
 
 std::string write_file(const std::string& name, const std::string& text) {

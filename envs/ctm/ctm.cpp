@@ -150,6 +150,22 @@ void Ctm::reset() {
   totals_ = CtmTotals{};
 }
 
+void Ctm::set_state(span<const double> vehicles, span<const double> queues) {
+  if (vehicles.size() != n_.size() || queues.size() != queue_.size())
+    throw InputError("Ctm::set_state: expected " + std::to_string(n_.size()) + " cells and " +
+                     std::to_string(queue_.size()) + " queues");
+  for (std::size_t i = 0; i < n_.size(); ++i) {
+    if (!(vehicles[i] >= 0 && vehicles[i] <= njam_[i]))
+      throw InputError("Ctm::set_state: cell " + std::to_string(i) + " vehicles out of [0, jam]");
+    n_[i] = vehicles[i];
+  }
+  for (std::size_t j = 0; j < queue_.size(); ++j) {
+    if (!(queues[j] >= 0) || !std::isfinite(queues[j]))
+      throw InputError("Ctm::set_state: queue " + std::to_string(j) + " must be finite and >= 0");
+    queue_[j] = queues[j];
+  }
+}
+
 void Ctm::set_demand_factors(span<const double> factors) {
   if (factors.size() != demand_factor_.size())
     throw InputError("Ctm::set_demand_factors: expected " + std::to_string(demand_factor_.size()) +

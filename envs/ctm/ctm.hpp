@@ -44,6 +44,9 @@ class Ctm {
   // unmetered ramp = not metered. Negative rates count as 0.
   void step(double t_s, span<const double> metering_rate_vph);
 
+  // Sets vehicles per cell and per on-ramp queue (tests, warm starts); sizes must match.
+  void set_state(span<const double> vehicles, span<const double> queues);
+
   // Multiplies the demand of each source: factors[0] the mainline, factors[1 + j] on-ramp j.
   void set_demand_factors(span<const double> factors);
 

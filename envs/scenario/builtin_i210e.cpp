@@ -5,23 +5,25 @@
 //     cell capacity 1950-2100 veh/h/lane (smoothed noise), free-flow speed 65 mph +- 2,
 //     congestion wave speed 19 mph +- 1 (triangular diagram, jam density C/vf + C/w), and a
 //     capacity drop of 8 % on every cell (REFERENCE.md item 3: BeATS' capacity_drop).
-//  2. Three recurrent bottlenecks (kBottlenecks): a merge cell followed by a stretch whose
-//     capacity per lane is 1900 veh/h/lane (a grade / weaving section). Once the merge cell
-//     congests its discharge falls to 0.92 x its capacity, below the stretch's capacity: the
+//  2. Three recurrent bottlenecks (kBottlenecks): a merge cell of 1950 veh/h/lane followed by a
+//     4-cell stretch of 1900 veh/h/lane (a grade / weaving section). Once the merge cell
+//     congests it discharges 0.92 x 1950 = 1794 veh/h/lane, below the stretch's 1900: the
 //     bottleneck loses throughput, so keeping it uncongested (metering) pays off.
-//  3. 29 metered on-ramps, one at each bottleneck merge and the others spread along the
-//     corridor with jitter; 25 off-ramps, 1-3 cells upstream of an on-ramp (interchanges), with
-//     split ratios 4-9 % (10-14 % for the two off-ramps just upstream of each bottleneck, whose
-//     exiting traffic a mainline queue blocks).
+//  3. 29 metered on-ramps (capacity 1900 veh/h, unbounded queues): one at each bottleneck merge,
+//     26 at jittered even spacing elsewhere; 25 off-ramps 1-3 cells upstream of on-ramps
+//     (interchanges), split ratios 4-9 % (8-11 % within 14 cells upstream of a bottleneck,
+//     whose exiting traffic a mainline queue blocks), +-10 % smooth variation over the day.
 //  4. Demand (5-minute piecewise-constant profiles from 11:00 to 20:00 for the mainline and
-//     every on-ramp) = reference level x day shape s(t). The reference levels are set by a
-//     sweep from upstream so that at s = 1 each cell's steady flow is a target utilisation of
-//     its capacity: 0.78-0.86 on ordinary cells and 0.985 at the bottleneck merges (the ramp at a
-//     merge tops the arriving mainline flow up to that level). s(t) rises smoothly from 0.86
-//     at 12:00 to 1 at 14:00 and 1.12 over 15:00-16:00, then falls back (raised cosines), so the
-//     bottlenecks congest from about 14:00 and their queues spill back over several km while
-//     the ordinary cells stay below capacity. Each profile gets a small smooth multiplicative
-//     wiggle (+-3 %) so that ramps differ.
+//     every on-ramp) = reference level x day shape s(t). The reference levels come from a sweep
+//     from upstream of the steady flows at s = 1 (14:00): ordinary ramps top the flow up to
+//     0.80-0.86 of the tightest capacity before the next bottleneck (0.90 within 16 cells of
+//     one); the last ramp before a bottleneck makes the flow reaching the merge
+//     kBottleneckUse x stretch capacity minus the merge ramp's kBottleneckRamp (1250 veh/h).
+//     s(t) rises smoothly from 0.86 at 12:00 to 1 at 14:00 and 1.05 over 15:00-16:00, then
+//     falls back (raised cosines). Each profile has a +-3 % smooth wiggle.
+//  Result (tests/agents/controllers, demand_noise 0): without metering the merge at cell 56
+//  congests from about 14:00 and its queue reaches the upstream end (11 km) by 15:00; cells
+//  100 and 138 follow; ALINEA lowers the VHT of 12:00-16:00 by about 7 %.
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -51,7 +53,7 @@ constexpr std::array<std::pair<int, int>, 6> kLanes{{{0, 5},
 // Bottleneck merge cells; the kBottleneckLength cells after each have 1900 veh/h/lane.
 constexpr std::array<int, 3> kBottlenecks{{56, 100, 138}};
 constexpr int kBottleneckLength = 4;
-constexpr double kBottleneckUse = 1.0;   // merge demand / stretch capacity at s = 1
+constexpr double kBottleneckUse = 0.99;   // merge demand / stretch capacity at s = 1
 constexpr double kBottleneckRamp = 1250;  // reference demand of the ramp at a merge (veh/h)
 
 // Smooth noise in [-1, 1]: sum of a few random sinusoids of the cell index.
@@ -115,16 +117,20 @@ Scenario builtin_i210e() {
     for (int k = 1; k <= kBottleneckLength; ++k) s.cells[b + k].capacity_vph_per_lane = 1900.0;
   }
 
-  // On-ramps: the bottleneck merges, and the rest spread with jitter over cells 3..162.
+  // On-ramps: the bottleneck merges, and 26 more at evenly spaced (jittered) positions among
+  // the cells 3..162 that are at least 4 cells away from a bottleneck merge.
   std::vector<int> on_cells(kBottlenecks.begin(), kBottlenecks.end());
-  const int others = 29 - static_cast<int>(kBottlenecks.size());
-  for (int k = 0; on_cells.size() < 29; ++k) {
-    int c = 3 + static_cast<int>(std::lround((k + rng.uniform(-0.3, 0.3)) * 160.0 / others));
-    c = std::clamp(c, 2, kCells - 4);
+  std::vector<int> free_cells;
+  for (int c = 3; c <= 162; ++c) {
     bool near = false;
-    for (int o : on_cells) near = near || std::abs(o - c) < 3;
-    if (!near) on_cells.push_back(c);
-    if (k > 200) break;  // cannot happen with these numbers; keeps the loop finite
+    for (int b : kBottlenecks) near = near || std::abs(b - c) < 4;
+    if (!near) free_cells.push_back(c);
+  }
+  const int others = 29 - static_cast<int>(kBottlenecks.size());
+  const double spacing = static_cast<double>(free_cells.size()) / others;
+  for (int k = 0; k < others; ++k) {
+    const double x = (k + 0.5 + rng.uniform(-0.25, 0.25)) * spacing;
+    on_cells.push_back(free_cells[static_cast<std::size_t>(x)]);
   }
   std::sort(on_cells.begin(), on_cells.end());
   // Off-ramps: 1-3 cells upstream of 25 of the on-ramps (skip every 7th non-bottleneck one),
@@ -132,7 +138,7 @@ Scenario builtin_i210e() {
   std::vector<int> off_cells;
   int skipped = 0;
   for (std::size_t j = 0; j < on_cells.size() && off_cells.size() < 25; ++j) {
-    if (!is_bottleneck(on_cells[j]) && skipped < 3 && j % 7 == 3) { ++skipped; continue; }
+    if (!is_bottleneck(on_cells[j]) && skipped < 4 && j % 7 == 3) { ++skipped; continue; }
     const int c = on_cells[j] - 1 - static_cast<int>(rng.uniform(0, 3));
     if (c >= 1 && (off_cells.empty() || c > off_cells.back())) off_cells.push_back(c);
   }
@@ -160,7 +166,7 @@ Scenario builtin_i210e() {
 
   // Reference demand levels by an upstream sweep of the steady flows at s = 1: q is the flow
   // entering cell i. An ordinary ramp tops q up to u x the tightest capacity before the next
-  // bottleneck (u in [0.80, 0.86], 0.93 within 16 cells of a bottleneck), except the last ramp before a bottleneck, which tops it up to
+  // bottleneck (u in [0.80, 0.86], 0.90 within 16 cells of a bottleneck), except the last ramp before a bottleneck, which tops it up to
   // kBottleneckUse x the stretch capacity minus the merge ramp's kBottleneckRamp.
   const std::size_t R = on_cells.size();
   std::vector<double> ramp_ref(R), split_ref(kCells, 0.0);  // split ratio leaving cell i
@@ -190,7 +196,7 @@ Scenario builtin_i210e() {
         if (b > c) next = std::min(next, b);
       double room = std::numeric_limits<double>::infinity();
       for (int i = c; i < next; ++i) room = std::min(room, cap(i) / kept(c, i));
-      const double u = next - c < 16 && next < kCells ? 0.93 : rng.uniform(0.80, 0.86);
+      const double u = next - c < 16 && next < kCells ? 0.90 : rng.uniform(0.80, 0.86);
       d = u * room - q;
     }
     ramp_ref[j] = std::clamp(d, 150.0, 1700.0);

@@ -1,0 +1,1 @@
+lwrl_test(test_controllers SOURCES test_controllers.cpp LIBS lwrl_controllers lwrl_freeway)

@@ -1,0 +1,126 @@
+// Freeway env: spec of the paper's I-210 setting, observation contents, reward = outflow /
+// scale (from the CTM's counters), metrics over the control period, seeding, config checks.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+#include "core/config.hpp"
+#include "core/error.hpp"
+#include "envs/freeway/freeway.hpp"
+#include "envs/scenario/builtin.hpp"
+
+using namespace lwrl;
+
+namespace {
+FreewayConfig short_config() {
+  FreewayConfig c;
+  c.warmup_s = 600;
+  c.duration_s = 20 * 32;
+  return c;
+}
+}  // namespace
+
+TEST(Freeway, SpecMatchesThePaperSetting) {
+  Freeway env(FreewayConfig{}, builtin_i210e());
+  const EnvSpec& s = env.spec();
+  EXPECT_EQ(s.observation.shape, (std::vector<int64_t>{167, 3}));
+  EXPECT_EQ(s.action.shape, (std::vector<int64_t>{29}));
+  EXPECT_EQ(s.horizon, 450);  // 4 h / 32 s
+  EXPECT_DOUBLE_EQ(s.decision_dt_s, 32);
+  ASSERT_EQ(s.controlled_cells.size(), 29u);
+  for (std::size_t a = 0; a < 29; ++a) {
+    EXPECT_EQ(s.controlled_cells[a], env.scenario().on_ramps[env.metered_ramps()[a]].cell);
+    EXPECT_FLOAT_EQ(s.action.low[a], 180.f);
+    EXPECT_FLOAT_EQ(s.action.high[a], 1900.f);
+  }
+}
+
+TEST(Freeway, ObservationRewardAndMetricsAgreeWithTheSimulator) {
+  Freeway env(short_config(), builtin_i210e());
+  std::vector<float> obs(env.spec().obs_size()), act(env.spec().act_size(), 400.f);
+  env.reset(3, obs);
+  EXPECT_DOUBLE_EQ(env.time_s(), 12 * 3600.0);
+  double total_reward = 0;
+  for (int k = 0; k < env.spec().horizon; ++k) {
+    const double before = env.ctm().totals().exited_veh();
+    const StepResult r = env.step(act, obs);
+    total_reward += r.reward;
+    EXPECT_NEAR(r.reward, (env.ctm().totals().exited_veh() - before) / 100.0, 1e-9);
+    EXPECT_EQ(r.truncated, k + 1 == env.spec().horizon);
+    EXPECT_FALSE(r.terminated);
+  }
+  const Ctm& ctm = env.ctm();
+  const Scenario& sc = env.scenario();
+  for (std::size_t i = 0; i < sc.cells.size(); ++i) {
+    EXPECT_NEAR(obs[3 * i], ctm.vehicles()[i] / ctm.jam_vehicles(i), 1e-6);
+    bool off = false;
+    for (const OffRamp& r : sc.off_ramps) off = off || r.cell == static_cast<int>(i);
+    EXPECT_EQ(obs[3 * i + 1], off ? 1.f : 0.f);
+    double q = 0;
+    for (std::size_t j = 0; j < sc.on_ramps.size(); ++j)
+      if (sc.on_ramps[j].cell == static_cast<int>(i)) q += ctm.queues()[j];
+    EXPECT_NEAR(obs[3 * i + 2], std::log1p(q), 1e-4);
+    // densities(): veh/mi/lane.
+    EXPECT_NEAR(env.densities()[i], ctm.vehicles()[i] / (sc.cells[i].lanes * 200 / 1609.344),
+                1e-9);
+  }
+  const TrafficMetrics m = env.metrics();
+  ASSERT_TRUE(m.valid);
+  EXPECT_NEAR(m.duration_h, 20 * 32 / 3600.0, 1e-12);
+  EXPECT_NEAR(m.vehicles_out, total_reward * 100, 1e-6);
+  EXPECT_GT(m.vht_queue, 0);  // 400 veh/h is below most ramps' demand
+  // Mainline VHT is the time integral of the vehicles on the cells: between 20 x 32 s times
+  // the least and the most of them (bounded loosely by the obs, here by positivity/speed).
+  EXPECT_GT(m.vht_mainline, 0);
+  EXPECT_GT(m.vmt / m.vht_mainline, 10);
+  EXPECT_LT(m.vmt / m.vht_mainline, 70.01);  // cannot beat the free-flow speed (<= 67 mph)
+  EXPECT_GE(m.delay, -1e-9);
+}
+
+TEST(Freeway, SameSeedSameEpisodeOtherSeedOtherDemand) {
+  Freeway a(short_config(), builtin_i210e()), b(short_config(), builtin_i210e());
+  std::vector<float> oa(a.spec().obs_size()), ob(oa.size()), act(a.spec().act_size(), 1900.f);
+  a.reset(11, oa);
+  b.reset(11, ob);
+  for (int k = 0; k < 5; ++k) {
+    EXPECT_EQ(a.step(act, oa).reward, b.step(act, ob).reward);
+    EXPECT_EQ(oa, ob);
+  }
+  b.reset(12, ob);
+  a.reset(11, oa);
+  EXPECT_NE(oa, ob);
+  FreewayConfig quiet = short_config();
+  quiet.demand_noise = 0;
+  Freeway c(quiet, builtin_i210e()), d(quiet, builtin_i210e());
+  c.reset(1, oa);
+  d.reset(2, ob);
+  EXPECT_EQ(oa, ob);
+}
+
+TEST(Freeway, ConfigDefaultsAndErrors) {
+  const Config cfg = Config::from_string(
+      "type: freeway\nreward: outflow_minus_vht\nr_min_vph: 240\ndemand_noise: 0\n", "env.yaml");
+  const FreewayConfig c = FreewayConfig::read(cfg);
+  cfg.finish();
+  EXPECT_EQ(c.scenario, "i210e");
+  EXPECT_EQ(c.reward, "outflow_minus_vht");
+  EXPECT_EQ(c.r_min_vph, std::vector<double>{240});
+  EXPECT_DOUBLE_EQ(c.decision_dt_s, 32);
+  EXPECT_DOUBLE_EQ(c.warmup_s, 1800);
+  Freeway env(c, builtin_i210e());
+  EXPECT_FLOAT_EQ(env.spec().action.low[0], 240.f);
+  EXPECT_THROW(FreewayConfig::read(Config::from_string("reward: speed\n")), InputError);
+  EXPECT_THROW(FreewayConfig::read(Config::from_string("decision_dt_s: -3\n")), InputError);
+  FreewayConfig odd;
+  odd.decision_dt_s = 30;  // not a multiple of 4 s
+  EXPECT_THROW(Freeway(odd, builtin_i210e()), InputError);
+  FreewayConfig wrong;
+  wrong.r_max_vph = {900, 900};
+  EXPECT_THROW(Freeway(wrong, builtin_i210e()), InputError);
+  Freeway ok(short_config(), builtin_i210e());
+  std::vector<float> obs(ok.spec().obs_size()), act(ok.spec().act_size(), 500.f);
+  ok.reset(0, obs);
+  act[3] = std::nanf("");
+  EXPECT_THROW(ok.step(act, obs), InputError);
+}

@@ -4,12 +4,15 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <cstdlib>
+#include <fstream>
 #include <vector>
 
 #include "agents/controllers/controllers.hpp"
 #include "core/episode.hpp"
 #include "core/error.hpp"
 #include "envs/freeway/freeway.hpp"
+#include "envs/scenario/beats_import.hpp"
 #include "envs/scenario/builtin.hpp"
 
 using namespace lwrl;
@@ -137,4 +140,25 @@ TEST(Controllers, AlineaReducesVhtAgainstNoRMOnI210e) {
   EXPECT_GT(a.vmt, n.vmt);
   // NoRM congests for real (mainline speed well below free flow).
   EXPECT_LT(n.avg_speed_mph(), 60);
+}
+
+TEST(Controllers, AlineaAgainstNoRMOnImported210E) {
+  const char* env_dir = std::getenv("LWRL_BEATS_DIR");
+  const std::string dir = env_dir ? env_dir : std::string(LWRL_SOURCE_DIR) + "/../shared/data/beats";
+  const std::string xml = dir + "/210E_generated.xml";
+  if (!std::ifstream(xml)) GTEST_SKIP() << "BeATS 210E_generated.xml not found in " << dir
+                                        << " (set LWRL_BEATS_DIR)";
+  FreewayConfig c;
+  c.demand_noise = 0;
+  Freeway env(c, import_beats(xml));
+  auto norm = make_controller("norm", kEmpty, env);
+  auto alinea = make_controller("alinea", kEmpty, env);
+  const TrafficMetrics n = run_episode(env, *norm, 0).metrics;
+  const TrafficMetrics a = run_episode(env, *alinea, 0).metrics;
+  std::printf("210E NoRM:   VHT %.0f (mainline %.0f, queues %.0f) VMT %.0f\n", n.vht(),
+              n.vht_mainline, n.vht_queue, n.vmt);
+  std::printf("210E ALINEA: VHT %.0f (mainline %.0f, queues %.0f) VMT %.0f\n", a.vht(),
+              a.vht_mainline, a.vht_queue, a.vmt);
+  std::printf("ALINEA vs NoRM on 210E: VHT %+.2f %%\n", 100 * (a.vht() / n.vht() - 1));
+  EXPECT_LT(a.vht(), n.vht());
 }

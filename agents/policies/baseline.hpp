@@ -40,7 +40,7 @@ struct BaselineConfig {   // the experiment's `baseline:` section
 
 std::unique_ptr<Baseline> make_baseline(const BaselineConfig& cfg, const EnvSpec& spec);
 
-// rllab's LinearFeatureBaseline features of a batch: [clip(o, +-10), o^2, t/100, (t/100)^2,
+// rllab's LinearFeatureBaseline features of a batch: [o, o^2 with o = clip(obs, +-10), t/100, (t/100)^2,
 // (t/100)^3, 1], as a [B, 2 * obs_size + 4] float64 tensor.
 torch::Tensor linear_baseline_features(const torch::Tensor& obs, const torch::Tensor& t);
 

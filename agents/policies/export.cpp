@@ -47,16 +47,16 @@ torch::jit::Module export_module(GaussianPolicy& p) {
   // to_env_action(), so that both give the same numbers.
   std::ostringstream src;
   src << "def forward(self, obs):\n";
-  src << "    if obs.dim() != " << shape.size() + 1;
+  src << "    assert obs.dim() == " << shape.size() + 1;
   for (std::size_t i = 0; i < shape.size(); ++i)
-    src << " or obs.size(" << i + 1 << ") != " << shape[i];
-  src << ":\n        raise Exception(\"lwrl policy: expected observations of shape [B, "
-      << int_list(shape).substr(1) << "\")\n";
+    src << " and obs.size(" << i + 1 << ") == " << shape[i];
+  src << ", \"lwrl policy: expected observations of shape [B, " << int_list(shape).substr(1)
+      << "\"\n";
   src << "    b = obs.size(0)\n";
-  src << "    x = obs.to(torch.float32).reshape([b, " << obs_size << "])\n";
+  src << "    x = obs.float().reshape([b, " << obs_size << "])\n";
   if (cfg.normalize_obs)
-    src << "    x = torch.clamp((x - self.obs_mean) / self.obs_std, " << -kObsClip << ", "
-        << kObsClip << ")\n";
+    src << "    x = torch.clamp((x - self.obs_mean) / self.obs_std, " << std::to_string(-kObsClip) << ", "
+        << std::to_string(kObsClip) << ")\n";
   if (p->mlp) {
     const auto& layers = p->mlp->layers();
     for (std::size_t i = 0; i < layers.size(); ++i) {

@@ -1,0 +1,4 @@
+# tools/plot.py: synthetic run directories through the script (skips, 77, without matplotlib).
+add_test(NAME test_plot COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_plot.py)
+set_tests_properties(test_plot PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120
+                     ENVIRONMENT "LWRL_SOURCE_DIR=${PROJECT_SOURCE_DIR}")

@@ -313,7 +313,7 @@ def plot_comparison(ev, w):
         for k, m in enumerate(mean):
             if not np.isfinite(m):
                 continue
-            text = f"{m:.4g}"
+            text = f"{m:,.0f}" if abs(m) >= 1000 else f"{m:.4g}"
             if change_col and ev.has(change_col) and np.isfinite(ev.col(change_col)[k]):
                 text += f"\n{ev.col(change_col)[k]:+.1f} %"
             ax.annotate(text, (k, m), xytext=(0, 3), textcoords="offset points", ha="center",
@@ -347,7 +347,8 @@ def plot_day(traces, opts, w):
     t_lo, t_hi = math.inf, -math.inf
     for k, (label, tr) in enumerate(traces):
         t = require_time(tr)
-        t_lo, t_hi = min(t_lo, t[0]), max(t_hi, t[-1])
+        t0, t1 = step_extent(t)
+        t_lo, t_hi = min(t_lo, t0), max(t_hi, t1)
         c = f"C{k % 10}"
         speed = space_mean_speed(t, require_values(tr, "VMT"), require_values(tr, "VHT_mainline"),
                                  opts.smooth_min * 60.0)
@@ -365,6 +366,7 @@ def plot_day(traces, opts, w):
     for ax in axes:
         ax.grid(alpha=0.3)
         ax.legend(loc="best", fontsize="small")
+    axes[2].set_xlim(t_lo, t_hi)
     set_time_axis(axes[2].xaxis, t_lo, t_hi, opts.start_hour)
     axes[2].set_xlabel(time_axis_label(opts.start_hour))
     w.save(fig, "day.png")
@@ -376,7 +378,7 @@ def step_extent(t):
     return t[0] - dt, t[-1]
 
 
-def plot_actions(label, tr, opts, w):
+def plot_actions(label, tr, opts, w, name=None):
     cols = indexed_columns(tr, "action_")
     if not cols:
         return False
@@ -391,7 +393,7 @@ def plot_actions(label, tr, opts, w):
     ax.set_ylabel("ramp (action index)")
     set_time_axis(ax.xaxis, t0, t1, opts.start_hour)
     ax.set_xlabel(time_axis_label(opts.start_hour))
-    ax.set_title(f"actions of {label}")
+    ax.set_title(f"actions of {name or label}")
     w.save(fig, f"actions_{label}.png")
     return True
 
@@ -432,21 +434,23 @@ def draw_timespace(fig, panels, opts, vmin, vmax, title):
         fig.suptitle(title)
 
 
-def plot_timespace(spaces, opts, w):
+def plot_timespace(spaces, opts, w, shown=str):
+    """spaces: list of (file label, Density); shown(label) is the name in the titles."""
     vmin, vmax = density_range([d for _, d in spaces])
     for label, d in spaces:
         fig = plt.figure(figsize=(5, 5), constrained_layout=True)
-        draw_timespace(fig, [(label, d)], opts, vmin, vmax, "time-space diagram")
+        draw_timespace(fig, [(shown(label), d)], opts, vmin, vmax, "time-space diagram")
         w.save(fig, f"timespace_{label}.png")
     fig = plt.figure(figsize=(1.0 + 3.4 * len(spaces), 5), constrained_layout=True)
-    draw_timespace(fig, spaces, opts, vmin, vmax, "time-space diagrams (common density scale)")
+    draw_timespace(fig, [(shown(l), d) for l, d in spaces], opts, vmin, vmax,
+                   "time-space diagrams (common density scale)")
     w.save(fig, "timespace_all.png")
 
 
-def plot_painter(target, spaces, opts, w):
+def plot_painter(target, spaces, opts, w, shown=str):
     if not spaces:
         raise InputError(f"{target.path}: a target image but no <label>_timespace.csv to compare")
-    panels = [("target", target)] + [(f"achieved: {l}", d) for l, d in spaces]
+    panels = [("target", target)] + [(f"achieved: {shown(l)}", d) for l, d in spaces]
     vmin, vmax = density_range([d for _, d in panels])
     fig = plt.figure(figsize=(1.0 + 3.4 * len(panels), 5), constrained_layout=True)
     draw_timespace(fig, panels, opts, vmin, vmax, "painter: target and achieved density")
@@ -514,12 +518,19 @@ def run_plot(opts):
             plot_comparison(ev, w)
         guarded(errors, eval_path, comparison)
 
+    names = {a.lower(): a for a in approaches}
+
+    def shown(label):
+        """The approach's name as eval.csv spells it (files use lower case)."""
+        return names.get(label, label)
+
     loaded = []
     for label in ordered(traces, approaches):
         tr = guarded(errors, traces[label], read_csv, traces[label], ["time_s"])
         if tr is None:
             continue
-        if guarded(errors, tr.path, plot_actions, label, tr, opts, w) is False:
+        if guarded(errors, tr.path, plot_actions, label, tr, opts, w,
+                   shown(label)) is False:
             print(f"plot.py: note: {tr.path} has no action_N columns, no actions_{label}.png",
                   file=sys.stderr)
         if all(tr.has(c) for c in ("VMT", "VHT_mainline", "VHT", "Vehicles")):
@@ -528,7 +539,8 @@ def run_plot(opts):
             print(f"plot.py: note: {tr.path} has no VMT/VHT/Vehicles values (not a traffic env), "
                   f"left out of day.png", file=sys.stderr)
     if loaded:
-        guarded(errors, " / ".join(t.path for _, t in loaded), plot_day, loaded, opts, w)
+        guarded(errors, " / ".join(t.path for _, t in loaded), plot_day,
+                [(shown(l), t) for l, t in loaded], opts, w)
 
     densities = []
     for label in ordered(spaces, approaches):
@@ -536,11 +548,11 @@ def run_plot(opts):
         if d is not None:
             densities.append((label, d))
     if densities:
-        guarded(errors, "timespace", plot_timespace, densities, opts, w)
+        guarded(errors, "timespace", plot_timespace, densities, opts, w, shown)
     if target_path:
         target = guarded(errors, target_path, lambda: Density(read_csv(target_path, ["time_s"])))
         if target is not None:
-            guarded(errors, target_path, plot_painter, target, densities, opts, w)
+            guarded(errors, target_path, plot_painter, target, densities, opts, w, shown)
 
     for e in errors:
         print(f"plot.py: error: {e}", file=sys.stderr)

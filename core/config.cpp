@@ -208,10 +208,19 @@ std::vector<Config> Config::list(const std::string& key, bool required) const {
   return items;
 }
 
+// A mapping key must be a plain name: YAML also allows lists or sections as keys
+// ("? [a, b]: 1", "{[a]: 1}"), which no lwrl file uses.
+std::string Config::key_name(const YAML::Node& k, const std::string& section) const {
+  if (k.IsScalar()) return k.Scalar();
+  const std::string got = k.IsSequence() ? "a list" : k.IsMap() ? "a section" : "nothing";
+  throw InputError(where(k, section) + ": " + (section.empty() ? "top level" : section) +
+                   ": expected a key name, got " + got + " as a key");
+}
+
 std::vector<std::string> Config::keys() const {
   std::vector<std::string> k;
   if (node_.IsMap())
-    for (const auto& kv : node_) k.push_back(kv.first.as<std::string>());
+    for (const auto& kv : node_) k.push_back(key_name(kv.first, path_));
   return k;
 }
 
@@ -246,7 +255,7 @@ void Config::check_unknown(const YAML::Node& n, const std::string& path) const {
   if (doc_->read_subtrees.count(path)) return;
   if (n.IsMap()) {
     for (const auto& kv : n) {
-      const std::string k = kv.first.as<std::string>();
+      const std::string k = key_name(kv.first, path);
       const std::string p = path.empty() ? k : path + "." + k;
       if (!doc_->read.count(p)) {
         Config at(doc_, n, YAML::Node(), path);

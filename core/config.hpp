@@ -89,6 +89,7 @@ class Config {
   template <class T> T decode(const std::string& key, const YAML::Node& n, Range r) const;
   void record(const std::string& key, const YAML::Node& value) const;
   void check_unknown(const YAML::Node& n, const std::string& path) const;
+  std::string key_name(const YAML::Node& key, const std::string& section) const;
 
   std::shared_ptr<Document> doc_;
   YAML::Node node_;

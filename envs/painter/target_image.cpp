@@ -83,6 +83,13 @@ TargetImage read_pgm(const std::string& path) {
   img.rows = pgm_int(path, data, pos, "a height", 1, 1 << 20);
   const int maxval = pgm_int(path, data, pos, "a maxval", 1, 65535);
   const std::size_t n = static_cast<std::size_t>(img.rows) * img.cols;
+  // Every pixel takes at least one byte (P5) or one digit and a separator (P2): a header that
+  // promises more pixels than the file holds is truncated, and must not size the image.
+  const std::size_t left = data.size() > pos ? data.size() - pos : 0;
+  if (n > (magic == "P2" ? left / 2 + 1 : left))
+    bad(path, "malformed PGM: truncated, " + std::to_string(img.cols) + " x " +
+                  std::to_string(img.rows) + " pixels in " + std::to_string(left) +
+                  " bytes after the header");
   img.values.resize(n);
   if (magic == "P2") {
     for (std::size_t k = 0; k < n; ++k)

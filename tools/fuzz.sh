@@ -1,0 +1,60 @@
+#!/usr/bin/env bash
+# Builds the libFuzzer targets (tools/fuzz, clang + ASan/UBSan) in build-fuzz and runs each for
+# the given time, printing its executions and findings.
+#   tools/fuzz.sh [seconds-per-target] [target...]      (default 60 s, all targets)
+# Seed corpora are made at fuzz time in build-fuzz/corpus (never committed): the shared BeATS
+# XML files ($LWRL_BEATS_DIR, else ../shared/data/beats), the built-in i210e written by
+# write_scenario_yaml, the experiment YAMLs under experiments/, and small hand-written inputs.
+# Crash inputs land in build-fuzz/findings/<target>/; the exit status is 1 when any were found.
+set -euo pipefail
+here=$(cd "$(dirname "$0")/.." && pwd)
+cd "$here"
+secs=${1:-60}
+[[ $# -gt 0 ]] && shift
+targets=("$@")
+[[ ${#targets[@]} -gt 0 ]] || targets=(config scenario_yaml beats_xml target_image)
+BUILD_DIR=${LWRL_FUZZ_DIR:-build-fuzz}
+BEATS_DIR=${LWRL_BEATS_DIR:-$here/../shared/data/beats}
+
+CC=clang CXX=clang++ cmake -S tools/fuzz -B "$BUILD_DIR" -G Ninja -DCMAKE_BUILD_TYPE=Release >/dev/null
+cmake --build "$BUILD_DIR" -j"${LWRL_JOBS:-2}" >/dev/null
+
+corpus=$BUILD_DIR/corpus
+mkdir -p "$corpus"/{config,scenario_yaml,beats_xml,target_image}
+"$BUILD_DIR/fuzz_write_seeds" "$corpus"
+if [[ -d "$BEATS_DIR" ]]; then
+  find "$BEATS_DIR" -name '*.xml' -exec cp {} "$corpus/beats_xml/" \;
+else
+  echo "fuzz: no BeATS folder at $BEATS_DIR (set LWRL_BEATS_DIR); beats_xml starts from a stub"
+  printf '<scenario><NetworkSet><network><LinkList/></network></NetworkSet></scenario>' \
+    >"$corpus/beats_xml/stub.xml"
+fi
+if [[ -d experiments ]]; then
+  find experiments -name '*.yaml' -exec cp {} "$corpus/config/" \;
+fi
+
+export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1}
+export UBSAN_OPTIONS=${UBSAN_OPTIONS:-halt_on_error=1:print_stacktrace=1}
+status=0
+printf '%-14s %12s %10s %9s\n' target executions exec/s findings
+for t in "${targets[@]}"; do
+  exe=$BUILD_DIR/fuzz_$t
+  found=$BUILD_DIR/findings/$t
+  mkdir -p "$found" "$BUILD_DIR/logs"
+  log=$BUILD_DIR/logs/$t.log
+  # -fork keeps going after a finding; each crash input is saved under findings/.
+  max_len=()
+  [[ $t == beats_xml ]] && max_len=(-max_len=100000)  # 210E (430 kB) is read truncated
+  "$exe" "$corpus/$t" "${max_len[@]}" -max_total_time="$secs" -timeout=10 -rss_limit_mb=2048 \
+    -malloc_limit_mb=1024 -fork=1 -ignore_crashes=1 -ignore_timeouts=1 \
+    -ignore_ooms=1 -artifact_prefix="$found/" >"$log" 2>&1 || true
+  execs=$(grep -oE '^#[0-9]+' "$log" | tail -1 | tr -d '#' || true); execs=${execs:-0}
+  n=$(find "$found" -type f | wc -l)
+  printf '%-14s %12s %10s %9s\n' "$t" "$execs" "$(( execs / (secs > 0 ? secs : 1) ))" "$n"
+  if [[ $n -gt 0 ]]; then
+    status=1
+    ls "$found" | sed 's/^/    /'
+  fi
+done
+echo "fuzz: logs in $BUILD_DIR/logs, findings in $BUILD_DIR/findings"
+exit $status

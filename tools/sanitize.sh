@@ -1,0 +1,45 @@
+#!/usr/bin/env bash
+# Sanitizer run of the torch-free tests (issue 9): configures build-asan with
+# -DLWRL_SANITIZE=address,undefined, builds ONLY the test executables that link nothing but the
+# torch-free libraries (lwrl_core, lwrl_lwr, lwrl_ctm, lwrl_scenario, lwrl_freeway,
+# lwrl_bay_bridge, lwrl_painter, lwrl_pendulum, lwrl_controllers) and runs them with ctest.
+# Any ASan/UBSan report aborts the test, so ctest fails.
+#   tools/sanitize.sh            (env: LWRL_ASAN_DIR=build-asan, LWRL_JOBS=2)
+set -euo pipefail
+here=$(cd "$(dirname "$0")/.." && pwd)
+cd "$here"
+BUILD_DIR=${LWRL_ASAN_DIR:-build-asan}
+JOBS=${LWRL_JOBS:-2}
+
+# The torch-free test executables (tests/<folder>/CMakeLists.txt, by their LIBS). A new
+# torch-free test is added here; names that the tree does not define are skipped.
+TESTS=(
+  test_advantage test_running_mean_std test_vec_env test_config test_checkpoint test_csv
+  test_fundamental_diagram test_riemann test_godunov
+  test_bay_bridge test_painter test_pendulum
+  test_scenario_yaml test_beats_import test_resolve
+  test_ctm test_freeway test_controllers
+  test_malformed_inputs
+)
+
+start=$(date +%s)
+# RelWithDebInfo: optimised (the suite stays fast) with line numbers in the reports.
+cmake -S . -B "$BUILD_DIR" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  -DLWRL_SANITIZE=address,undefined -DLWRL_BUILD_BENCH=OFF >/dev/null
+
+targets=()
+for t in "${TESTS[@]}"; do
+  if ninja -C "$BUILD_DIR" -t query "$t" >/dev/null 2>&1; then targets+=("$t"); fi
+done
+if [[ ${#targets[@]} -eq 0 ]]; then
+  echo "sanitize: no torch-free test targets found" >&2
+  exit 1
+fi
+echo "sanitize: building ${#targets[@]} test targets: ${targets[*]}"
+cmake --build "$BUILD_DIR" -j"$JOBS" --target "${targets[@]}"
+
+regex="^($(IFS='|'; echo "${targets[*]}"))\$"
+export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1
+export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
+ctest --test-dir "$BUILD_DIR" --output-on-failure -j"$JOBS" -R "$regex"
+echo "sanitize: passed in $(( $(date +%s) - start )) s"

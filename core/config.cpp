@@ -97,6 +97,8 @@ Config Config::make(const std::string& file, YAML::Node root,
   return Config(doc, root, doc->resolved, "");
 }
 
+Config::Config() : Config(make("<defaults>", YAML::Node(YAML::NodeType::Map), {})) {}
+
 Config Config::load_file(const std::string& path, const std::vector<std::string>& overrides) {
   std::ifstream in(path);
   if (!in) throw InputError(path + ": cannot open file");

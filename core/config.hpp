@@ -36,6 +36,7 @@ Range probability();
 
 class Config {
  public:
+  Config();  // an empty configuration (every key at its default)
   // Loads `path`; each override is "a.b.c=value" (value parsed as YAML), applied before reading.
   static Config load_file(const std::string& path, const std::vector<std::string>& overrides = {});
   static Config from_string(const std::string& text, const std::string& name = "<string>",

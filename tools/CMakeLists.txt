@@ -1,4 +1,5 @@
 # The lwrl command and the benchmarks.
+add_subdirectory(lwrl)
 if(LWRL_BUILD_BENCH)
   find_package(benchmark REQUIRED)
   add_subdirectory(bench)

@@ -1,0 +1,43 @@
+#pragma once
+// Every algorithm setting with its default in one place (the experiment's `algo:` section).
+// Defaults are those of the reference implementations (REFERENCE.md item 6): rllab/garage for
+// VPG, TRPO, TNPG and the KL-penalty PPO; Stable-Baselines3/CleanRL for the clipped PPO.
+#include <string>
+
+#include "core/config.hpp"
+
+namespace lwrl {
+
+struct AlgoConfig {
+  std::string name = "trpo";  // vpg | tnpg | trpo | ppo_penalty | ppo_clip
+  // Advantages: GAE(discount, gae_lambda), centred (A - mean) / (std + 1e-8).
+  double discount = 0.99;
+  double gae_lambda = 0.97;
+  bool center_advantages = true;
+  double entropy_coef = 0.0;       // bonus added to every surrogate
+  // NPO family (TRPO, TNPG): mean KL(old || new) <= step_size.
+  double step_size = 0.01;
+  int cg_iters = 10;
+  double cg_damping = 1e-5;        // H + damping I
+  double backtrack_ratio = 0.8;
+  int max_backtracks = 15;         // TNPG: 1
+  bool accept_violation = false;   // TNPG: true (take the natural step as it is)
+  int fvp_subsample = 1;           // Fisher-vector products on every k-th sample
+  // First-order methods (VPG, PPO-clip): Adam.
+  double learning_rate = 1e-3;     // PPO-clip: 3e-4
+  // PPO-clip
+  int epochs = 10;
+  int minibatches = 32;
+  double clip_range = 0.2;
+  double max_grad_norm = 0.5;
+  double target_kl = 0.0;          // > 0: stop the epochs once KL > 1.5 target_kl
+  bool normalize_minibatch_advantages = true;
+  // PPO-penalty (rllab): minimise surrogate + beta KL by L-BFGS, adapting beta.
+  double initial_penalty = 1.0, min_penalty = 1e-2, max_penalty = 1e6;
+  int lbfgs_iters = 20;
+  int max_penalty_itr = 10;
+
+  static AlgoConfig read(const Config& section);
+};
+
+}  // namespace lwrl

@@ -1,0 +1,55 @@
+#include "algos/algorithm.hpp"
+
+#include <sstream>
+
+#include "algos/npo.hpp"
+#include "algos/ppo_clip.hpp"
+#include "algos/ppo_penalty.hpp"
+#include "algos/vpg.hpp"
+#include "core/error.hpp"
+
+namespace lwrl {
+
+torch::Tensor surrogate_loss(GaussianPolicy& policy, const GaussianDist& dist,
+                             const UpdateData& data, double entropy_coef) {
+  const torch::Tensor ratio =
+      torch::exp(GaussianPolicyImpl::log_prob(dist, data.actions) - data.old_log_probs);
+  torch::Tensor loss = -(ratio * data.advantages).mean() + policy->regularizer();
+  if (entropy_coef > 0) loss = loss - entropy_coef * GaussianPolicyImpl::entropy(dist).mean();
+  return loss;
+}
+
+torch::Tensor mean_kl(const GaussianDist& old_dist, const GaussianDist& dist) {
+  return GaussianPolicyImpl::kl(old_dist, dist).mean();
+}
+
+std::unique_ptr<Algorithm> make_algorithm(const AlgoConfig& cfg, GaussianPolicy& policy) {
+  if (cfg.name == "vpg") return std::make_unique<Vpg>(cfg, policy);
+  if (cfg.name == "trpo" || cfg.name == "tnpg") return std::make_unique<Npo>(cfg);
+  if (cfg.name == "ppo_clip") return std::make_unique<PpoClip>(cfg, policy);
+  if (cfg.name == "ppo_penalty") return std::make_unique<PpoPenalty>(cfg);
+  throw InputError("algo.name: unknown algorithm " + cfg.name);
+}
+
+std::string optimizer_to_bytes(torch::optim::Optimizer& opt) {
+  torch::serialize::OutputArchive archive;
+  opt.save(archive);
+  std::ostringstream os;
+  archive.save_to(os);
+  return os.str();
+}
+
+void optimizer_from_bytes(torch::optim::Optimizer& opt, const std::string& bytes) {
+  if (bytes.empty()) return;
+  std::istringstream is(bytes);
+  torch::serialize::InputArchive archive;
+  try {
+    archive.load_from(is);
+    opt.load(archive);
+  } catch (const c10::Error& e) {
+    throw InputError(std::string("checkpoint: cannot restore the optimiser state: ") +
+                     e.what_without_backtrace());
+  }
+}
+
+}  // namespace lwrl

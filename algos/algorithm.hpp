@@ -1,0 +1,55 @@
+#pragma once
+// The policy update of one iteration, common to VPG, NPO (TRPO, TNPG) and PPO. Every objective
+// includes the policy's regulariser (the MWR penalty, paper section "Mutual Weight
+// Regularization") and the optional entropy bonus.
+#include <torch/torch.h>
+
+#include <map>
+#include <memory>
+#include <string>
+
+#include "agents/policies/gaussian_policy.hpp"
+#include "algos/algo_config.hpp"
+
+namespace lwrl {
+
+// What an update sees: the batch's (raw) observations, the sampled actions, the advantages
+// and pi_old evaluated on the observations before the update.
+struct UpdateData {
+  torch::Tensor obs, actions, advantages;
+  GaussianDist old_dist;
+  torch::Tensor old_log_probs;
+};
+
+using UpdateStats = std::map<std::string, double>;
+
+class Algorithm {
+ public:
+  explicit Algorithm(const AlgoConfig& cfg) : cfg_(cfg) {}
+  virtual ~Algorithm() = default;
+  const AlgoConfig& config() const { return cfg_; }
+  // Changes the policy's parameters; returns progress columns (LossBefore, LossAfter, MeanKL,
+  // dLoss and algorithm-specific ones).
+  virtual UpdateStats update(GaussianPolicy& policy, const UpdateData& data) = 0;
+  // Optimiser state (Adam moments, PPO's penalty) for checkpoints.
+  virtual std::string state_to_bytes() { return {}; }
+  virtual void state_from_bytes(const std::string& bytes) {}
+
+ protected:
+  AlgoConfig cfg_;
+};
+
+// The importance-sampled surrogate loss  L = -mean(ratio A) - c_H mean(H) + regulariser
+// (REFERENCE.md item 6, NPO); ratio = exp(log pi(a|s) - log pi_old(a|s)).
+torch::Tensor surrogate_loss(GaussianPolicy& policy, const GaussianDist& dist,
+                             const UpdateData& data, double entropy_coef);
+// Mean KL(pi_old || pi) over the batch.
+torch::Tensor mean_kl(const GaussianDist& old_dist, const GaussianDist& dist);
+
+std::unique_ptr<Algorithm> make_algorithm(const AlgoConfig& cfg, GaussianPolicy& policy);
+
+// Helpers for optimiser state in checkpoints.
+std::string optimizer_to_bytes(torch::optim::Optimizer& opt);
+void optimizer_from_bytes(torch::optim::Optimizer& opt, const std::string& bytes);
+
+}  // namespace lwrl

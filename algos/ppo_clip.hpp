@@ -1,0 +1,26 @@
+#pragma once
+// PPO with the clipped surrogate (Schulman et al. 2017, eq. 7):
+//   L = -mean(min(r A, clip(r, 1-eps, 1+eps) A)) + regulariser,  r = pi / pi_old,
+// minimised by Adam over `epochs` passes of `minibatches` shuffled minibatches, with
+// per-minibatch advantage normalisation, gradient-norm clipping and optional KL early stop.
+#include "algos/algorithm.hpp"
+
+namespace lwrl {
+
+// The clipped loss of one minibatch.
+torch::Tensor ppo_clip_loss(const torch::Tensor& log_probs, const torch::Tensor& old_log_probs,
+                            const torch::Tensor& advantages, double clip_range);
+
+class PpoClip : public Algorithm {
+ public:
+  PpoClip(const AlgoConfig& cfg, GaussianPolicy& policy);
+  UpdateStats update(GaussianPolicy& policy, const UpdateData& data) override;
+  std::string state_to_bytes() override;
+  void state_from_bytes(const std::string& b) override;
+
+ private:
+  torch::optim::Adam adam_;
+  int64_t updates_ = 0;  // seeds the minibatch shuffles: resumed runs shuffle alike
+};
+
+}  // namespace lwrl

@@ -1,0 +1,57 @@
+#include "algos/ppo_penalty.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "algos/flat_params.hpp"
+
+namespace lwrl {
+
+UpdateStats PpoPenalty::update(GaussianPolicy& policy, const UpdateData& data) {
+  const auto params = policy->trainable_parameters();
+  const torch::Tensor theta0 = get_flat_params(params);
+  double loss_before;
+  {
+    torch::NoGradGuard g;
+    loss_before = surrogate_loss(policy, policy->dist(data.obs), data, cfg_.entropy_coef)
+                      .item<double>();
+  }
+  double loss_after = loss_before, kl = 0.0;
+  int tries = 0;
+  for (; tries < cfg_.max_penalty_itr; ++tries) {
+    set_flat_params(params, theta0);
+    torch::optim::LBFGS lbfgs(params, torch::optim::LBFGSOptions(1.0).max_iter(cfg_.lbfgs_iters));
+    const double beta = beta_;
+    auto closure = [&]() -> torch::Tensor {
+      lbfgs.zero_grad();
+      const GaussianDist d = policy->dist(data.obs);
+      torch::Tensor loss = surrogate_loss(policy, d, data, cfg_.entropy_coef) +
+                           beta * mean_kl(data.old_dist, d);
+      loss.backward();
+      return loss;
+    };
+    lbfgs.step(closure);
+    {
+      torch::NoGradGuard g;
+      const GaussianDist d = policy->dist(data.obs);
+      loss_after = surrogate_loss(policy, d, data, cfg_.entropy_coef).item<double>();
+      kl = mean_kl(data.old_dist, d).item<double>();
+    }
+    const bool ok = std::isfinite(loss_after) && std::isfinite(kl) && kl <= cfg_.step_size;
+    if (ok || beta_ >= cfg_.max_penalty) break;
+    beta_ = std::min(beta_ * 2.0, cfg_.max_penalty);
+  }
+  if (!std::isfinite(loss_after) || !std::isfinite(kl) || kl > cfg_.step_size) {
+    // No penalty kept the step inside the bound: keep the old parameters.
+    set_flat_params(params, theta0);
+    loss_after = loss_before;
+    kl = 0.0;
+  }
+  const double used_beta = beta_;
+  if (kl < cfg_.step_size / 2) beta_ = std::max(beta_ / 2.0, cfg_.min_penalty);
+  return {{"LossBefore", loss_before}, {"LossAfter", loss_after},
+          {"dLoss", loss_before - loss_after}, {"MeanKL", kl},
+          {"Penalty", used_beta}, {"PenaltyTries", static_cast<double>(tries + 1)}};
+}
+
+}  // namespace lwrl

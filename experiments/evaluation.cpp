@@ -1,0 +1,179 @@
+#include "experiments/evaluation.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+#include "core/checkpoint.hpp"
+#include "core/csv.hpp"
+
+namespace lwrl {
+
+namespace {
+// Two-sided 95 % Student-t quantiles for 1..30 degrees of freedom (then the normal 1.96).
+double t95(int dof) {
+  static const double q[] = {12.706, 4.303, 3.182, 2.776, 2.571, 2.447, 2.365, 2.306, 2.262,
+                             2.228,  2.201, 2.179, 2.160, 2.145, 2.131, 2.120, 2.110, 2.101,
+                             2.093,  2.086, 2.080, 2.074, 2.069, 2.064, 2.060, 2.056, 2.052,
+                             2.048,  2.045, 2.042};
+  if (dof < 1) return 0.0;
+  return dof <= 30 ? q[dof - 1] : 1.96;
+}
+
+std::string lower(std::string s) {
+  for (auto& ch : s) ch = static_cast<char>(std::tolower(ch));
+  return s;
+}
+
+std::string fmt(double v, int prec) {
+  if (std::isnan(v)) return "-";
+  char b[64];
+  std::snprintf(b, sizeof b, "%.*f", prec, v);
+  return b;
+}
+
+std::string fmt_interval(const Interval& i, int prec) {
+  return fmt(i.mean, prec) + " +- " + fmt(i.half_width, prec);
+}
+}  // namespace
+
+Interval interval95(const std::vector<double>& x) {
+  Interval r;
+  if (x.empty()) return {NAN, NAN};
+  for (double v : x) r.mean += v;
+  r.mean /= x.size();
+  if (x.size() > 1) {
+    double ss = 0;
+    for (double v : x) ss += (v - r.mean) * (v - r.mean);
+    const double sd = std::sqrt(ss / (x.size() - 1));
+    r.half_width = t95(static_cast<int>(x.size()) - 1) * sd / std::sqrt(double(x.size()));
+  }
+  return r;
+}
+
+Evaluation evaluate(const EnvFactory& factory, Controller& controller, int episodes,
+                    uint64_t seed) {
+  Evaluation e;
+  e.label = controller.name();
+  auto env = factory();
+  for (int k = 0; k < episodes; ++k)
+    e.episodes.push_back(run_episode(*env, controller, seed + k, /*record=*/k == 0));
+  return e;
+}
+
+std::vector<ComparisonRow> compare(const std::vector<Evaluation>& evals) {
+  std::vector<ComparisonRow> rows;
+  for (const auto& e : evals) {
+    ComparisonRow r;
+    r.label = e.label;
+    std::vector<double> ret, vht, vmt, speed, delay;
+    for (const auto& ep : e.episodes) {
+      ret.push_back(ep.total_return);
+      if (ep.metrics.valid) {
+        r.traffic = true;
+        vht.push_back(ep.metrics.vht());
+        vmt.push_back(ep.metrics.vmt);
+        speed.push_back(ep.metrics.avg_speed_mph());
+        delay.push_back(ep.metrics.delay);
+      }
+    }
+    r.ret = interval95(ret);
+    if (r.traffic) {
+      r.vht = interval95(vht);
+      r.vmt = interval95(vmt);
+      r.speed = interval95(speed);
+      r.delay = interval95(delay);
+    }
+    rows.push_back(r);
+  }
+  const ComparisonRow *norm = nullptr, *alinea = nullptr;
+  for (const auto& r : rows) {
+    if (lower(r.label) == "norm") norm = &r;
+    if (lower(r.label) == "alinea") alinea = &r;
+  }
+  if (norm && norm->traffic) {
+    for (auto& r : rows) {
+      r.vht_change_pct = 100.0 * (r.vht.mean - norm->vht.mean) / norm->vht.mean;
+      r.vmt_change_pct = 100.0 * (r.vmt.mean - norm->vmt.mean) / norm->vmt.mean;
+      if (alinea && alinea->vht.mean != norm->vht.mean)
+        r.share_of_alinea_vht = (norm->vht.mean - r.vht.mean) / (norm->vht.mean - alinea->vht.mean);
+      if (alinea && alinea->vmt.mean != norm->vmt.mean)
+        r.share_of_alinea_vmt = (r.vmt.mean - norm->vmt.mean) / (alinea->vmt.mean - norm->vmt.mean);
+    }
+  }
+  return rows;
+}
+
+std::string format_table(const std::vector<ComparisonRow>& rows) {
+  std::ostringstream os;
+  char line[512];
+  const bool traffic = !rows.empty() && rows.front().traffic;
+  if (traffic) {
+    std::snprintf(line, sizeof line, "%-12s %20s %22s %16s %18s %9s %9s %8s\n", "approach",
+                  "veh.hr (lower)", "veh.mi (higher)", "speed mph", "delay veh.hr", "dVHT%",
+                  "dVMT%", "ALINEA%");
+    os << line;
+    for (const auto& r : rows) {
+      std::snprintf(line, sizeof line, "%-12s %20s %22s %16s %18s %9s %9s %8s\n",
+                    r.label.c_str(), fmt_interval(r.vht, 0).c_str(),
+                    fmt_interval(r.vmt, 0).c_str(), fmt_interval(r.speed, 2).c_str(),
+                    fmt_interval(r.delay, 0).c_str(), fmt(r.vht_change_pct, 2).c_str(),
+                    fmt(r.vmt_change_pct, 2).c_str(),
+                    fmt(100.0 * r.share_of_alinea_vht, 0).c_str());
+      os << line;
+    }
+  } else {
+    std::snprintf(line, sizeof line, "%-16s %24s\n", "approach", "return");
+    os << line;
+    for (const auto& r : rows) {
+      std::snprintf(line, sizeof line, "%-16s %24s\n", r.label.c_str(),
+                    fmt_interval(r.ret, 2).c_str());
+      os << line;
+    }
+  }
+  return os.str();
+}
+
+std::string format_markdown(const std::vector<ComparisonRow>& rows) {
+  std::ostringstream os;
+  os << "| approach | veh.hr (lower better) | veh.mi (higher better) | speed (mph) | delay "
+        "(veh.hr) | dVHT vs NoRM | dVMT vs NoRM | share of ALINEA's VHT gain | return |\n"
+     << "|---|---|---|---|---|---|---|---|---|\n";
+  for (const auto& r : rows) {
+    os << "| " << r.label << " | " << fmt_interval(r.vht, 0) << " | "
+       << fmt_interval(r.vmt, 0) << " | " << fmt_interval(r.speed, 2) << " | "
+       << fmt_interval(r.delay, 0) << " | " << fmt(r.vht_change_pct, 2) << " % | "
+       << fmt(r.vmt_change_pct, 2) << " % | " << fmt(100.0 * r.share_of_alinea_vht, 0)
+       << " % | " << fmt_interval(r.ret, 2) << " |\n";
+  }
+  return os.str();
+}
+
+void write_comparison_csv(const std::vector<ComparisonRow>& rows, const std::string& path) {
+  std::string out =
+      "approach,return_mean,return_ci95,vht_mean,vht_ci95,vmt_mean,vmt_ci95,speed_mean,"
+      "speed_ci95,delay_mean,delay_ci95,vht_change_pct,vmt_change_pct,share_of_alinea_vht,"
+      "share_of_alinea_vmt\n";
+  for (const auto& r : rows) {
+    out += r.label;
+    for (double v : {r.ret.mean, r.ret.half_width, r.vht.mean, r.vht.half_width, r.vmt.mean,
+                     r.vmt.half_width, r.speed.mean, r.speed.half_width, r.delay.mean,
+                     r.delay.half_width, r.vht_change_pct, r.vmt_change_pct,
+                     r.share_of_alinea_vht, r.share_of_alinea_vmt})
+      out += "," + format_number(v);
+    out += "\n";
+  }
+  atomic_write(path, out);
+}
+
+void write_evaluation_traces(const std::vector<Evaluation>& evals, const std::string& dir) {
+  for (const auto& e : evals) {
+    if (e.episodes.empty()) continue;
+    const std::string base = dir + "/" + lower(e.label);
+    write_trace_csv(e.episodes.front(), base + "_trace.csv");
+    if (!e.episodes.front().densities.empty() && !e.episodes.front().densities.front().empty())
+      write_time_space_csv(e.episodes.front(), base + "_timespace.csv");
+  }
+}
+
+}  // namespace lwrl

@@ -1,0 +1,73 @@
+#include "experiments/experiment.hpp"
+
+#include <filesystem>
+
+#include "agents/controllers/controllers.hpp"
+#include "envs/registry.hpp"
+
+namespace lwrl {
+
+TrainConfig TrainConfig::read(const Config& c) {
+  TrainConfig t;
+  t.iterations = c.get("iterations", t.iterations, at_least(0));
+  t.batch_size = c.get("batch_size", t.batch_size, at_least(1));
+  t.num_envs = c.get("num_envs", t.num_envs, at_least(1));
+  t.env_threads = c.get("env_threads", t.env_threads, at_least(1));
+  t.torch_threads = c.get("torch_threads", t.torch_threads, at_least(1));
+  t.checkpoint_every = c.get("checkpoint_every", t.checkpoint_every, at_least(1));
+  return t;
+}
+
+EvalConfig EvalConfig::read(const Config& c, const std::string& env_type) {
+  EvalConfig e{5, 1000000, {}, c};
+  e.episodes = c.get("episodes", e.episodes, at_least(1));
+  e.seed = c.get("seed", e.seed);
+  std::vector<std::string> fallback;
+  if (env_type == "freeway") fallback = {"norm", "alinea"};
+  e.controllers = c.get("controllers", fallback);
+  for (std::size_t i = 0; i < e.controllers.size(); ++i) {
+    const auto& n = e.controllers[i];
+    if (n != "norm" && n != "alinea" && n != "fixed")
+      c.fail("controllers", "expected controllers among norm, alinea, fixed, got \"" + n + "\"");
+    if (env_type != "freeway")
+      c.fail("controllers", "expert controllers apply to the freeway env only");
+  }
+  return e;
+}
+
+Experiment Experiment::load(const std::string& path, const std::vector<std::string>& overrides,
+                            int64_t seed) {
+  Experiment x{path, "", "", "", 0, Config::load_file(path, overrides), nullptr, {}, {}, {}, {}, {}};
+  x.dir = std::filesystem::path(path).parent_path().string();
+  if (x.dir.empty()) x.dir = ".";
+  const Config& c = x.root;
+  x.name = c.get<std::string>("name", std::filesystem::path(path).stem().string());
+  x.seed = c.get<uint64_t>("seed", 0);
+  if (seed >= 0) {
+    x.seed = static_cast<uint64_t>(seed);
+    c.resolved()["seed"] = x.seed;
+  }
+  const Config env = c.section("env");
+  x.env_factory = make_env_factory(env, x.dir);
+  x.env_type = env.resolved()["env"]["type"].as<std::string>();
+  x.policy = PolicyConfig::read(c.optional_section("policy"));
+  x.baseline = BaselineConfig::read(c.optional_section("baseline"));
+  x.algo = AlgoConfig::read(c.optional_section("algo"));
+  x.train = TrainConfig::read(c.optional_section("train"));
+  x.eval = EvalConfig::read(c.optional_section("eval"), x.env_type);
+  // The expert controllers are built once here so that their options are validated now.
+  const auto probe = x.env_factory();
+  for (const auto& name : x.eval.controllers)
+    make_controller(name, x.eval.section.optional_section(name), *probe);
+  c.finish();
+  return x;
+}
+
+int Experiment::steps_per_env(int horizon) const {
+  const int per_env = (train.batch_size + train.num_envs - 1) / train.num_envs;
+  if (horizon <= 0) return per_env;
+  const int episodes = (per_env + horizon - 1) / horizon;
+  return episodes * horizon;
+}
+
+}  // namespace lwrl

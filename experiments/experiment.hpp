@@ -1,0 +1,55 @@
+#pragma once
+// An experiment file (experiments/<paper experiment>/<variant>.yaml) turned into validated,
+// typed settings: env, policy, baseline, algorithm, training budget and evaluation. Every error
+// names file:line and key; unknown keys are rejected; the resolved configuration (every default
+// written out) goes to the run directory as config.yaml.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "agents/policies/baseline.hpp"
+#include "agents/policies/policy_config.hpp"
+#include "algos/algo_config.hpp"
+#include "core/config.hpp"
+#include "core/env.hpp"
+
+namespace lwrl {
+
+struct TrainConfig {
+  int iterations = 100;
+  int batch_size = 4000;    // env steps per iteration (rounded up to whole episodes per env)
+  int num_envs = 4;         // envs stepped together (VecEnv)
+  int env_threads = 2;      // threads stepping them
+  int torch_threads = 1;    // intra-op threads of LibTorch (1: parallelise over envs instead)
+  int checkpoint_every = 1; // iterations between checkpoints
+  static TrainConfig read(const Config& c);
+};
+
+struct EvalConfig {
+  int episodes = 5;                       // deterministic evaluation episodes, seeds below
+  uint64_t seed = 1000000;                // evaluation seeds: seed, seed + 1, ...
+  std::vector<std::string> controllers;   // expert baselines to compare with (norm, alinea, fixed)
+  Config section;                         // eval: section; eval.<controller>: its options
+  static EvalConfig read(const Config& c, const std::string& env_type);
+};
+
+struct Experiment {
+  std::string file, dir, name, env_type;
+  uint64_t seed = 0;
+  Config root;            // the whole document (env section kept for factories)
+  EnvFactory env_factory;
+  PolicyConfig policy;
+  BaselineConfig baseline;
+  AlgoConfig algo;
+  TrainConfig train;
+  EvalConfig eval;
+
+  // Loads and validates `path` with --set overrides; `seed` (when >= 0) replaces the file's.
+  static Experiment load(const std::string& path, const std::vector<std::string>& overrides = {},
+                         int64_t seed = -1);
+  std::string resolved_yaml() const { return root.resolved_yaml(); }
+  // Steps per env per iteration: whole episodes covering at least batch_size steps.
+  int steps_per_env(int horizon) const;
+};
+
+}  // namespace lwrl

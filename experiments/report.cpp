@@ -1,0 +1,47 @@
+#include "experiments/report.hpp"
+
+#include <filesystem>
+
+#include "agents/controllers/controllers.hpp"
+#include "core/checkpoint.hpp"
+#include "core/log.hpp"
+
+namespace lwrl {
+
+std::string display_label(const std::string& name) {
+  if (name == "norm") return "NoRM";
+  if (name == "alinea") return "ALINEA";
+  if (name == "fixed") return "Fixed";
+  return name;
+}
+
+std::vector<Evaluation> evaluate_experiment(
+    const Experiment& exp, const std::vector<std::pair<std::string, Controller*>>& learned,
+    int episodes) {
+  std::vector<Evaluation> evals;
+  const auto env = exp.env_factory();
+  for (const auto& name : exp.eval.controllers) {
+    auto c = make_controller(name, exp.eval.section.optional_section(name), *env);
+    evals.push_back(evaluate(exp.env_factory, *c, episodes, exp.eval.seed));
+    evals.back().label = display_label(name);
+    log().info("evaluated {} over {} episodes", evals.back().label, episodes);
+  }
+  for (const auto& [label, c] : learned) {
+    evals.push_back(evaluate(exp.env_factory, *c, episodes, exp.eval.seed));
+    evals.back().label = label;
+    log().info("evaluated {} over {} episodes", label, episodes);
+  }
+  return evals;
+}
+
+std::string write_report(const std::vector<Evaluation>& evals, const std::string& dir,
+                         const std::string& stem) {
+  std::filesystem::create_directories(dir);
+  const auto rows = compare(evals);
+  write_comparison_csv(rows, dir + "/" + stem + ".csv");
+  atomic_write(dir + "/" + stem + ".md", format_markdown(rows));
+  write_evaluation_traces(evals, dir);
+  return format_table(rows);
+}
+
+}  // namespace lwrl

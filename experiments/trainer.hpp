@@ -1,0 +1,66 @@
+#pragma once
+// The training loop (DESIGN.md "Data flow"):
+//   {Sampler collects a batch -> normaliser update -> advantages (GAE, baseline refit) ->
+//    algorithm update -> progress.csv row -> checkpoint}
+// A NaN or Inf in the batch, the losses or the parameters stops the run with a message naming
+// what; the last good checkpoint stays on disk. Resuming restores policy, baseline, optimiser,
+// generator and iteration: it continues exactly as an uninterrupted run.
+#include <atomic>
+#include <functional>
+#include <map>
+#include <memory>
+#include <string>
+
+#include "agents/policies/baseline.hpp"
+#include "agents/policies/gaussian_policy.hpp"
+#include "algos/algorithm.hpp"
+#include "algos/sampler.hpp"
+#include "core/csv.hpp"
+#include "core/vec_env.hpp"
+#include "experiments/experiment.hpp"
+#include "experiments/run_dir.hpp"
+
+namespace lwrl {
+
+// Thrown when training meets a non-finite value; the message says what and where.
+class TrainingDiverged : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+using ProgressRow = std::map<std::string, double>;
+
+class Trainer {
+ public:
+  Trainer(const Experiment& exp, RunDir run, bool resume);
+  // Runs the remaining iterations; returns false when `stop` was raised (a checkpoint is
+  // written first). `on_iteration` sees each progress row (for the progress bar).
+  bool run(const std::atomic<bool>* stop = nullptr,
+           const std::function<void(const ProgressRow&)>& on_iteration = {});
+  void save_checkpoint() const;
+
+  GaussianPolicy& policy() { return policy_; }
+  const EnvSpec& spec() const { return venv_->spec(); }
+  int iteration() const { return next_iteration_; }
+  static const std::vector<std::string>& progress_columns();
+
+ private:
+  ProgressRow iterate();
+  void load_checkpoint();
+  void check_finite(const torch::Tensor& t, const std::string& what) const;
+
+  const Experiment& exp_;
+  RunDir run_;
+  std::unique_ptr<VecEnv> venv_;
+  GaussianPolicy policy_{nullptr};
+  std::unique_ptr<Baseline> baseline_;
+  std::unique_ptr<Algorithm> algo_;
+  std::unique_ptr<Sampler> sampler_;
+  at::Generator gen_;
+  std::unique_ptr<CsvWriter> progress_;
+  int next_iteration_ = 0;
+  int64_t env_steps_ = 0;
+  double elapsed_s_ = 0.0;
+};
+
+}  // namespace lwrl

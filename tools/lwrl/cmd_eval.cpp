@@ -1,0 +1,71 @@
+// lwrl eval: deterministic evaluation episodes of one controller, traffic metrics, time-space
+// diagram and trace CSV.
+#include <filesystem>
+#include <iostream>
+
+#include "core/error.hpp"
+#include "experiments/report.hpp"
+#include "tools/lwrl/commands.hpp"
+#include "tools/lwrl/load_controller.hpp"
+
+namespace lwrl::cli {
+
+namespace {
+namespace fs = std::filesystem;
+struct EvalArgs {
+  std::string run_dir, policy, controller, env, out;
+  std::vector<std::string> sets;
+  int episodes = 0;
+  int64_t seed = -1;
+};
+
+int eval(const EvalArgs& a) {
+  const int sources = !a.run_dir.empty() + !a.policy.empty() + !a.controller.empty();
+  if (sources != 1)
+    throw InputError("lwrl eval: give exactly one of RUN_DIR, --policy or --controller");
+  std::string env_file = a.env;
+  if (env_file.empty() && !a.run_dir.empty()) env_file = a.run_dir + "/config.yaml";
+  if (env_file.empty())
+    throw InputError("lwrl eval: --env EXP.yaml is required with --policy or --controller");
+  const Experiment exp = Experiment::load(env_file, a.sets);
+  std::unique_ptr<Controller> c;
+  std::string label;
+  if (!a.controller.empty()) {
+    c = load_expert(a.controller, exp);
+    label = display_label(a.controller);
+  } else {
+    const std::string pt = a.policy.empty() ? a.run_dir + "/policy.pt" : a.policy;
+    if (!fs::exists(pt)) throw InputError(pt + ": no such policy file (run lwrl export first?)");
+    label = a.run_dir.empty() ? fs::path(pt).stem().string() : exp.name;
+    c = load_policy(pt, exp, label);
+  }
+  const int episodes = a.episodes > 0 ? a.episodes : exp.eval.episodes;
+  Evaluation e = evaluate(exp.env_factory, *c, episodes,
+                          a.seed >= 0 ? static_cast<uint64_t>(a.seed) : exp.eval.seed);
+  e.label = label;
+  const std::string out = !a.out.empty() ? a.out : !a.run_dir.empty() ? a.run_dir : ".";
+  std::cout << write_report({e}, out, "eval_" + label) << std::flush;
+  std::cout << "wrote " << out << "/eval_" << label << ".csv and the first episode's trace\n";
+  return 0;
+}
+}  // namespace
+
+void add_eval(CLI::App& app, Action& run) {
+  auto a = std::make_shared<EvalArgs>();
+  auto* c = app.add_subcommand("eval", "Evaluate a trained policy or an expert controller");
+  c->add_option("run_dir", a->run_dir, "A run directory (uses its policy.pt and config.yaml)")
+      ->check(CLI::ExistingDirectory);
+  c->add_option("--policy", a->policy, "A TorchScript policy.pt")->check(CLI::ExistingFile);
+  c->add_option("--controller", a->controller, "An expert controller")
+      ->check(CLI::IsMember({"norm", "alinea", "fixed"}));
+  c->add_option("--env", a->env, "Experiment YAML giving the env (default RUN_DIR/config.yaml)")
+      ->check(CLI::ExistingFile);
+  c->add_option("--set", a->sets, "Override a key of the experiment (repeatable)");
+  c->add_option("--episodes", a->episodes, "Episodes (default eval.episodes)")
+      ->check(CLI::PositiveNumber);
+  c->add_option("--seed", a->seed, "First evaluation seed (default eval.seed)");
+  c->add_option("--out", a->out, "Output folder (default RUN_DIR or .)");
+  c->callback([a, &run] { run = [a] { return eval(*a); }; });
+}
+
+}  // namespace lwrl::cli

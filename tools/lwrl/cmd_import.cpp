@@ -1,0 +1,41 @@
+// lwrl import FILE.xml -o scenario.yaml: a BeATS scenario in lwrl's YAML form.
+#include <iostream>
+
+#include "envs/scenario/beats_import.hpp"
+#include "envs/scenario/yaml_io.hpp"
+#include "tools/lwrl/commands.hpp"
+
+namespace lwrl::cli {
+
+namespace {
+struct ImportArgs {
+  std::string xml, out;
+  BeatsImportOptions options;
+  std::string regrid = "uniform";
+};
+
+int import_cmd(ImportArgs a) {
+  a.options.regrid = a.regrid == "per_link" ? BeatsRegrid::per_link : BeatsRegrid::uniform;
+  const Scenario s = import_beats(a.xml, a.options);
+  write_scenario_yaml(s, a.out);
+  std::cout << "wrote " << a.out << ": " << s.cells.size() << " cells, " << s.length_m() / 1000
+            << " km, " << s.on_ramps.size() << " on-ramps, " << s.off_ramps.size()
+            << " off-ramps\n";
+  return 0;
+}
+}  // namespace
+
+void add_import(CLI::App& app, Action& run) {
+  auto a = std::make_shared<ImportArgs>();
+  auto* c = app.add_subcommand("import", "Import a BeATS XML scenario into lwrl's YAML form");
+  c->add_option("xml", a->xml, "BeATS scenario XML")->required()->check(CLI::ExistingFile);
+  c->add_option("-o,--out", a->out, "Scenario YAML to write")->required();
+  c->add_option("--cell-length", a->options.cell_length_m, "Target cell length (m)")
+      ->check(CLI::PositiveNumber);
+  c->add_option("--dt", a->options.sim_dt_s, "Simulation step (s)")->check(CLI::PositiveNumber);
+  c->add_option("--regrid", a->regrid, "uniform (the paper's grid) or per_link")
+      ->check(CLI::IsMember({"uniform", "per_link"}));
+  c->callback([a, &run] { run = [a] { return import_cmd(*a); }; });
+}
+
+}  // namespace lwrl::cli

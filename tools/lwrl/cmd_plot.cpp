@@ -1,0 +1,46 @@
+// lwrl plot RUN_DIR: the figures of a run (tools/plot.py, matplotlib).
+#include <sys/wait.h>
+
+#include <cstdlib>
+
+#include "core/error.hpp"
+#include "tools/lwrl/commands.hpp"
+
+namespace lwrl::cli {
+
+namespace {
+struct PlotArgs {
+  std::vector<std::string> args;
+};
+
+std::string quote(const std::string& s) {
+  std::string q = "'";
+  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
+int plot(const PlotArgs& a) {
+  std::string cmd = quote(python()) + " " + quote(source_dir() + "/tools/plot.py");
+  for (const auto& s : a.args) cmd += " " + quote(s);
+  const int status = std::system(cmd.c_str());
+  if (status == -1) throw std::runtime_error("cannot run " + python());
+  const int code = WIFEXITED(status) ? WEXITSTATUS(status) : 1;
+  return code;
+}
+}  // namespace
+
+void add_plot(CLI::App& app, Action& run) {
+  auto a = std::make_shared<PlotArgs>();
+  auto* c = app.add_subcommand(
+      "plot", "Figures of a run: learning curve, time-space diagrams, speed/vehicles/VHT over the "
+              "day, comparison bars (tools/plot.py; `lwrl plot -- --help` for its options)");
+  c->add_option("args", a->args, "RUN_DIR [--out DIR], or: compare DIR... --labels L... --out DIR")
+      ->required();
+  c->allow_extras();
+  c->callback([a, c, &run] {
+    for (const auto& e : c->remaining()) a->args.push_back(e);
+    run = [a] { return plot(*a); };
+  });
+}
+
+}  // namespace lwrl::cli

@@ -1,0 +1,65 @@
+// lwrl: train, evaluate and compare neural controllers for discretized PDEs (freeway traffic).
+#include <torch/torch.h>
+
+#include <cstdlib>
+#include <iostream>
+
+#include "core/error.hpp"
+#include "core/log.hpp"
+#include "tools/lwrl/commands.hpp"
+
+namespace lwrl::cli {
+
+std::string source_dir() {
+  if (const char* d = std::getenv("LWRL_SOURCE_DIR")) return d;
+  return LWRL_SOURCE_DIR;
+}
+
+std::string python() {
+  if (const char* p = std::getenv("LWRL_PYTHON")) return p;
+  return "/usr/bin/python3";
+}
+
+}  // namespace lwrl::cli
+
+int main(int argc, char** argv) {
+  using namespace lwrl;
+  CLI::App app{"lwrl: reinforcement learning for the control of discretized PDEs "
+               "(LWR / Godunov, Cell Transmission Model) on LibTorch"};
+  app.require_subcommand(1);
+  std::string level = "info";
+  app.add_option("--log-level", level, "trace, debug, info, warn, error or off")
+      ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "off"}));
+  cli::Action run;
+  cli::add_train(app, run);
+  cli::add_eval(app, run);
+  cli::add_compare(app, run);
+  cli::add_export(app, run);
+  cli::add_import(app, run);
+  cli::add_plot(app, run);
+  cli::add_bench(app, run);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    app.exit(e);
+    return 2;
+  }
+  set_log_level(level);
+  torch::set_num_threads(1);
+  try {
+    return run();
+  } catch (const InputError& e) {
+    std::cerr << "lwrl: error: " << e.what() << "\n";
+    return 2;
+  } catch (const c10::Error& e) {
+    std::cerr << "lwrl: failed: " << e.what_without_backtrace() << "\n";
+    return 1;
+  } catch (const std::exception& e) {
+    std::cerr << "lwrl: failed: " << e.what() << "\n";
+    return 1;
+  }
+}

@@ -135,6 +135,18 @@ class Importer {
       const std::string problem = cell_problem(probe, opt_.sim_dt_s);
       if (!problem.empty()) fail(*l, problem);
     }
+    const double total_m = node_x_[tail_node_];
+    double cells = 0;  // before any allocation: a length in the wrong unit must not OOM
+    if (opt_.regrid == BeatsRegrid::per_link) {
+      for (const BeatsLink* l : chain_) cells += regrid_count(l->length_m, opt_.cell_length_m);
+    } else {
+      cells = std::max(static_cast<double>(chain_.size()), std::ceil(total_m / opt_.cell_length_m - 1e-9));
+    }
+    if (!(cells <= kMaxCells))
+      throw InputError(net_.file + ": the mainline (" + std::to_string(total_m) +
+                       " m) re-gridded into cells of " + std::to_string(opt_.cell_length_m) +
+                       " m would have " + std::to_string(cells) + " cells, at most " +
+                       std::to_string(kMaxCells) + ": check the link lengths and units");
     if (opt_.regrid == BeatsRegrid::per_link) {
       for (std::size_t k = 0; k < chain_.size(); ++k) {
         node_boundary_[chain_[k]->begin_node] = static_cast<int>(s.cells.size());

@@ -7,7 +7,8 @@
 
 namespace lwrl {
 
-// Number of cells for a link of `length_m` with cells of about `target_cell_m`.
+// Number of cells for a link of `length_m` with cells of about `target_cell_m`; more than
+// kMaxCells (validate.hpp) comes back as kMaxCells + 1.
 int regrid_count(double length_m, double target_cell_m);
 // Appends the cells of one link to `out`: `count` cells (regrid_count when count <= 0) of
 // length length_m / count with the parameters of `fd` (its length_m is ignored).

@@ -10,6 +10,10 @@
 
 namespace lwrl {
 
+// Most cells a mainline may have: 20 000 km of 200 m cells. More is a unit mistake (a length
+// in mm, a cell length in km) and would exhaust memory before any simulation.
+constexpr int kMaxCells = 100000;
+
 std::string cell_problem(const Cell& c, double sim_dt_s);
 // Every value of `p` in [lo, hi] and not NaN; `what` names the quantity ("demand", "split").
 std::string profile_problem(const Profile& p, double lo, double hi, const std::string& what);

@@ -113,7 +113,13 @@ Scenario load_scenario_yaml(const std::string& path) {
     for (const Config& lc : c.list("links", true)) {
       const Cell fd = read_fd(lc, defaults);
       const double length_m = lc.require<double>("length_m", positive());
-      const int count = lc.get<int>("cells", 0, at_least(1));
+      const int count = lc.get<int>("cells", 0, between(1, kMaxCells));
+      const int need = count > 0 ? count : regrid_count(length_m, target_m);
+      if (need > kMaxCells - static_cast<int>(s.cells.size()))
+        lc.fail("", "the mainline would have more than " + std::to_string(kMaxCells) +
+                        " cells (length_m / cell_length_m = " + std::to_string(length_m / target_m) +
+                        " here): at most " + std::to_string(kMaxCells) +
+                        " cells; check the units of length_m and cell_length_m");
       link_first.push_back(static_cast<int>(s.cells.size()));
       append_link_cells(fd, length_m, target_m, count, s.cells);
       link_last.push_back(static_cast<int>(s.cells.size()) - 1);

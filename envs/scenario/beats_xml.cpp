@@ -105,8 +105,9 @@ struct Reader {
       if (!ids.insert(link.id).second) fail(l, "duplicate link id");
       link.lanes = number(l, "lanes");
       link.length_m = length_m(number(l, "length"));
-      if (!(link.lanes > 0)) fail(l, "lanes must be positive");
-      if (!(link.length_m > 0)) fail(l, "length must be positive");
+      if (!(link.lanes > 0) || std::isinf(link.lanes)) fail(l, "lanes must be positive and finite");
+      if (!(link.length_m > 0) || std::isinf(link.length_m))
+        fail(l, "length must be positive and finite");
       const pugi::xml_node b = l.child("begin"), e = l.child("end"), t = l.child("link_type");
       if (!b) fail(l, "missing <begin node_id=...>");
       if (!e) fail(l, "missing <end node_id=...>");

@@ -13,14 +13,18 @@ static std::string num(double v) {
 }
 
 std::string cell_problem(const Cell& c, double sim_dt_s) {
-  if (!(c.length_m > 0)) return "length_m must be positive, got " + num(c.length_m);
-  if (!(c.lanes > 0)) return "lanes must be positive, got " + num(c.lanes);
-  if (!(c.capacity_vph_per_lane > 0))
-    return "capacity_vph_per_lane must be positive, got " + num(c.capacity_vph_per_lane);
-  if (!(c.free_flow_speed_kph > 0))
-    return "free_flow_speed_kph must be positive, got " + num(c.free_flow_speed_kph);
-  if (!(c.congestion_speed_kph > 0))
-    return "congestion_speed_kph must be positive, got " + num(c.congestion_speed_kph);
+  if (!(c.length_m > 0) || std::isinf(c.length_m))
+    return "length_m must be positive and finite, got " + num(c.length_m);
+  if (!(c.lanes > 0) || std::isinf(c.lanes))
+    return "lanes must be positive and finite, got " + num(c.lanes);
+  if (!(c.capacity_vph_per_lane > 0) || std::isinf(c.capacity_vph_per_lane))
+    return "capacity_vph_per_lane must be positive and finite, got " +
+           num(c.capacity_vph_per_lane);
+  if (!(c.free_flow_speed_kph > 0) || std::isinf(c.free_flow_speed_kph))
+    return "free_flow_speed_kph must be positive and finite, got " + num(c.free_flow_speed_kph);
+  if (!(c.congestion_speed_kph > 0) || std::isinf(c.congestion_speed_kph))
+    return "congestion_speed_kph must be positive and finite, got " +
+           num(c.congestion_speed_kph);
   if (!(c.jam_density_vpkm_per_lane >= 0) || std::isinf(c.jam_density_vpkm_per_lane))
     return "jam_density_vpkm_per_lane must be 0 (triangular) or positive, got " +
            num(c.jam_density_vpkm_per_lane);

@@ -1,0 +1,371 @@
+// Malformed inputs across every torch-free input path (issue 9): experiment-like YAML through
+// lwrl::Config (and --set overrides), scenario YAML, BeATS XML, CSV profiles, PGM / CSV target
+// images, and the bay_bridge / painter / freeway env sections. Each row is written to a scratch
+// folder from the string literals below and loaded; it must fail with an lwrl::InputError whose
+// message names the file and the key / element and says what was expected. Any other exception
+// (or none) fails the row.
+#include <gtest/gtest.h>
+
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "core/config.hpp"
+#include "core/csv.hpp"
+#include "core/error.hpp"
+#include "envs/bay_bridge/bay_bridge.hpp"
+#include "envs/freeway/freeway.hpp"
+#include "envs/painter/painter.hpp"
+#include "envs/painter/target_image.hpp"
+#include "envs/scenario/beats_import.hpp"
+#include "envs/scenario/builtin.hpp"
+#include "envs/scenario/yaml_io.hpp"
+
+namespace fs = std::filesystem;
+using namespace lwrl;
+
+namespace {
+
+fs::path scratch() {
+  static const struct Dir {
+    fs::path p = fs::temp_directory_path() /
+                 ("lwrl_test_malformed_" + std::to_string(static_cast<long>(::getpid())));
+    Dir() { fs::create_directories(p); }
+    ~Dir() {
+      std::error_code ec;
+      fs::remove_all(p, ec);
+    }
+  } dir;
+  return dir.p;
+}
+
+using Loader = std::function<void(const std::string& path)>;
+
+// An experiment-like schema, read as a component would read it.
+void read_experiment(const Config& c) {
+  c.require<std::string>("name");
+  c.get<uint64_t>("seed", 0);
+  c.get<int>("iterations", 100, at_least(1));
+  const Config algo = c.section("algo");
+  algo.choice("name", "trpo", {"trpo", "ppo", "vpg"});
+  algo.get<double>("step_size", 0.01, positive());
+  algo.get<double>("discount", 0.99, probability());
+  c.optional_section("policy").get<std::vector<int>>("hidden", {32, 32}, at_least(1));
+  c.finish();
+}
+void experiment(const std::string& p) { read_experiment(Config::load_file(p)); }
+Loader experiment_with(std::vector<std::string> overrides) {
+  return [overrides](const std::string& p) { read_experiment(Config::load_file(p, overrides)); };
+}
+void scenario(const std::string& p) { load_scenario_yaml(p); }
+void beats(const std::string& p) { import_beats(p); }
+void csv(const std::string& p) { read_csv(p); }
+void image(const std::string& p) { painter::load_target_image(p); }
+void bay_bridge_env(const std::string& p) {
+  const Config c = Config::load_file(p);
+  BayBridge env(BayBridgeConfig::read(c.section("env")));
+  c.finish();
+}
+void painter_env(const std::string& p) {
+  const Config c = Config::load_file(p);
+  Painter env(PainterConfig::read(c.section("env")));
+  c.finish();
+}
+void freeway_env(const std::string& p) {
+  const Config c = Config::load_file(p);
+  const FreewayConfig fc = FreewayConfig::read(c.section("env"));
+  c.finish();
+  Freeway env(fc, builtin_i210e());
+}
+
+struct Row {
+  const char* name;
+  const char* file;      // written in the scratch folder
+  const char* text;
+  Loader load;
+  std::vector<std::string> expect;  // substrings of the message (besides the file name)
+  const char* aux_file = nullptr;   // a second file the first one refers to
+  const char* aux_text = nullptr;
+  bool names_file = true;           // the message starts with the file's path
+};
+
+// A valid corridor for the scenario rows to break: 2 cells of 200 m (CFL: 100 km/h x 4 s =
+// 111 m), one on-ramp into cell 1, one off-ramp from cell 0.
+#define CELLS "cells:\n  - {length_m: 200, lanes: 3}\n  - {length_m: 200, lanes: 3}\n"
+#define DEMAND "mainline_demand_vph: {values: [3000]}\n"
+#define ON "on_ramps:\n  - {cell: 1, demand_vph: {values: [500]}}\n"
+#define OFF "off_ramps:\n  - {cell: 0, split: {values: [0.1]}}\n"
+
+// A valid two-link BeATS corridor (SI units) with an on-ramp, to break.
+#define XML_HEAD "<?xml version=\"1.0\"?>\n<scenario id=\"1\">\n"
+#define XML_UNITS "<settings><units>SI</units></settings>\n"
+#define XML_NET_OPEN "<NetworkSet><network id=\"1\">\n"
+#define XML_LINKS                                                                        \
+  "<LinkList>\n"                                                                         \
+  "<link id=\"1\" lanes=\"3\" length=\"1000\"><begin node_id=\"a\"/><end node_id=\"b\"/>" \
+  "<link_type name=\"Freeway\"/></link>\n"                                               \
+  "<link id=\"2\" lanes=\"3\" length=\"1000\"><begin node_id=\"b\"/><end node_id=\"c\"/>" \
+  "<link_type name=\"Freeway\"/></link>\n"                                               \
+  "<link id=\"3\" lanes=\"1\" length=\"100\"><begin node_id=\"r\"/><end node_id=\"b\"/>"  \
+  "<link_type name=\"On-Ramp\"/></link>\n"                                               \
+  "</LinkList>\n"
+#define XML_NET_CLOSE "</network></NetworkSet>\n"
+#define XML_TAIL "</scenario>\n"
+
+const std::vector<Row>& rows() {
+  static const std::vector<Row> table = {
+      // --- experiment-like YAML through lwrl::Config -------------------------------------
+      {"yaml_syntax_error", "exp.yaml", "name: x\nalgo: {name: trpo\n", experiment,
+       {"exp.yaml:", "YAML syntax error"}},
+      {"yaml_wrong_type", "exp.yaml", "name: x\niterations: many\nalgo: {}\n", experiment,
+       {"exp.yaml:2:", "iterations: expected an integer >= 1, got \"many\""}},
+      {"yaml_out_of_range", "exp.yaml", "name: x\nalgo:\n  discount: 1.5\n", experiment,
+       {"exp.yaml:3:", "algo.discount: expected a number in [0, 1], got \"1.5\""}},
+      {"yaml_unknown_key", "exp.yaml", "name: x\nalgo: {}\nitrations: 5\n", experiment,
+       {"exp.yaml:3:", "itrations: unknown key"}},
+      {"yaml_missing_key", "exp.yaml", "algo: {name: ppo}\n", experiment,
+       {"name: missing required key (expected a string)"}},
+      {"yaml_missing_section", "exp.yaml", "name: x\n", experiment,
+       {"algo: missing required section"}},
+      {"yaml_bad_choice", "exp.yaml", "name: x\nalgo: {name: sac}\n", experiment,
+       {"exp.yaml:2:", "algo.name: expected one of trpo, ppo, vpg, got \"sac\""}},
+      {"yaml_bad_list_item", "exp.yaml", "name: x\nalgo: {}\npolicy: {hidden: [32, x]}\n",
+       experiment, {"exp.yaml:3:", "policy.hidden[1]: expected an integer >= 1, got \"x\""}},
+      {"yaml_section_expected", "exp.yaml", "name: x\nalgo: 3\n", experiment,
+       {"exp.yaml:2:", "algo: expected a section of keys, got \"3\""}},
+      {"yaml_top_level_list", "exp.yaml", "- name\n- algo\n", experiment,
+       {"exp.yaml:1:", "expected a mapping of keys at the top level"}},
+      {"yaml_list_as_key", "exp.yaml", "name: x\nalgo: {}\n? [a, b]\n: 1\n", experiment,
+       {"exp.yaml:3:", "top level: expected a key name, got a list as a key"}},
+      {"set_out_of_range", "exp.yaml", "name: x\nalgo: {step_size: 0.1}\n",
+       experiment_with({"algo.step_size=-1"}),
+       {"exp.yaml (--set):", "algo.step_size: expected a positive number, got \"-1\""}},
+      {"set_without_value", "exp.yaml", "name: x\nalgo: {}\n", experiment_with({"algo.step_size"}),
+       {"exp.yaml (--set):", "expected key=value, got \"algo.step_size\""}},
+      {"set_through_a_value", "exp.yaml", "name: x\nalgo: {}\n", experiment_with({"name.x=1"}),
+       {"exp.yaml (--set):", "name is not a section"}},
+
+      // --- scenario YAML -------------------------------------------------------------------
+      {"scenario_negative_length", "s.yaml",
+       "cells:\n  - {length_m: -200, lanes: 3}\n" DEMAND, scenario,
+       {"s.yaml:2:", "cells[0].length_m: expected a positive number, got \"-200\""}},
+      {"scenario_zero_lanes", "s.yaml",
+       "cells:\n  - {length_m: 200, lanes: 3}\n  - {length_m: 200, lanes: 0}\n" DEMAND, scenario,
+       {"s.yaml:3:", "cells[1].lanes: expected a positive number, got \"0\""}},
+      {"scenario_jam_below_critical", "s.yaml",
+       "cells:\n  - {length_m: 200, capacity_vph_per_lane: 2000, free_flow_speed_kph: 100,\n"
+       "     jam_density_vpkm_per_lane: 15}\n" DEMAND,
+       scenario, {"s.yaml:2:", "cells[0]: jam density 15 veh/km/lane is not above the critical "
+                               "density C/vf = 20 veh/km/lane"}},
+      {"scenario_cfl_violated", "s.yaml", "sim_dt_s: 10\n" CELLS DEMAND, scenario,
+       {"s.yaml:", "cells[0]: CFL violated", "more than the cell length 200 m"}},
+      {"scenario_split_above_one", "s.yaml",
+       CELLS DEMAND "off_ramps:\n  - {cell: 0, split: {values: [0.1, 1.5]}}\n", scenario,
+       {"s.yaml:6:", "off_ramps[0].split.values[1]: expected a number in [0, 1], got \"1.5\""}},
+      {"scenario_nan_demand", "s.yaml", CELLS "mainline_demand_vph: {values: [3000, .nan]}\n",
+       scenario,
+       {"s.yaml:4:", "mainline_demand_vph.values[1]: expected a non-negative number, got \".nan\""}},
+      {"scenario_negative_demand", "s.yaml",
+       CELLS DEMAND "on_ramps:\n  - {cell: 1, demand_vph: {values: [-5]}}\n", scenario,
+       {"s.yaml:", "on_ramps[0].demand_vph.values[0]: expected a non-negative number, got \"-5\""}},
+      {"scenario_ramp_cell_out_of_range", "s.yaml",
+       CELLS DEMAND "on_ramps:\n  - {cell: 2, demand_vph: {values: [500]}}\n", scenario,
+       {"s.yaml:6:", "on_ramps[0].cell: expected an integer in [0, 1], got \"2\""}},
+      {"scenario_capacity_drop_one", "s.yaml",
+       "cells:\n  - {length_m: 200, capacity_drop: 1}\n" DEMAND, scenario,
+       {"s.yaml:2:", "cells[0].capacity_drop: expected a number in [0, 1), got \"1\""}},
+      {"scenario_wrong_type", "s.yaml", "cells:\n  - {length_m: 200, lanes: three}\n" DEMAND,
+       scenario, {"s.yaml:2:", "cells[0].lanes: expected a positive number, got \"three\""}},
+      {"scenario_unknown_key", "s.yaml", "cells:\n  - {length_m: 200, lane: 3}\n" DEMAND,
+       scenario, {"s.yaml:2:", "cells[0].lane: unknown key"}},
+      {"scenario_missing_demand", "s.yaml", CELLS ON OFF, scenario,
+       {"mainline_demand_vph: missing required section"}},
+      {"scenario_cells_and_links", "s.yaml", CELLS "links:\n  - {length_m: 1000}\n" DEMAND,
+       scenario, {"s.yaml:", "links: give either cells or links, not both"}},
+      {"scenario_too_many_cells", "s.yaml",
+       "links:\n  - {length_m: 1.0e+12}\n" DEMAND, scenario,
+       {"s.yaml:2:", "links[0]", "cells", "at most 100000"}},
+      {"scenario_csv_bad_cell", "s.yaml",
+       CELLS "mainline_demand_vph: {dt_s: 300, csv: demand.csv, column: q}\n", scenario,
+       {"demand.csv:3: expected a number, got \"lots\""}, "demand.csv", "t,q\n0,100\n300,lots\n",
+       false},
+      {"scenario_csv_nan_value", "s.yaml",
+       CELLS "mainline_demand_vph: {dt_s: 300, csv: demand.csv, column: q}\n", scenario,
+       {"s.yaml:4:", "mainline_demand_vph.csv:", "demand.csv: column \"q\" value 1 is nan"},
+       "demand.csv", "t,q\n0,100\n300,\n"},
+      {"scenario_csv_missing_column", "s.yaml",
+       CELLS "mainline_demand_vph: {dt_s: 300, csv: demand.csv, column: flow}\n", scenario,
+       {"s.yaml:4:", "mainline_demand_vph.column: no column \"flow\"", "(columns: t, q)"},
+       "demand.csv", "t,q\n0,100\n"},
+      {"scenario_csv_missing_file", "s.yaml",
+       CELLS "mainline_demand_vph: {dt_s: 300, csv: nowhere.csv, column: q}\n", scenario,
+       {"nowhere.csv: cannot open file"}, nullptr, nullptr, false},
+
+      // --- BeATS XML -----------------------------------------------------------------------
+      {"beats_not_xml", "b.xml", "this is a scenario, honest\n", beats,
+       {"b.xml:2: malformed XML: No document element found"}},
+      {"beats_truncated", "b.xml", XML_HEAD XML_UNITS XML_NET_OPEN "<LinkList>\n<link id=\"1\" la",
+       beats, {"b.xml:6: malformed XML"}},
+      {"beats_missing_linklist", "b.xml", XML_HEAD XML_NET_OPEN XML_NET_CLOSE XML_TAIL, beats,
+       {"b.xml:3: <network id=\"1\">: missing <LinkList>"}},
+      {"beats_link_without_length", "b.xml",
+       XML_HEAD XML_NET_OPEN
+       "<LinkList><link id=\"7\" lanes=\"2\"><begin node_id=\"a\"/><end node_id=\"b\"/>"
+       "<link_type name=\"Freeway\"/></link></LinkList>\n" XML_NET_CLOSE XML_TAIL,
+       beats, {"b.xml:4: <link id=\"7\">: missing attribute length"}},
+      {"beats_unknown_units", "b.xml",
+       XML_HEAD "<settings><units>furlongs</units></settings>\n" XML_NET_OPEN XML_LINKS
+           XML_NET_CLOSE XML_TAIL,
+       beats, {"b.xml:3: <units>: expected US or SI, got \"furlongs\""}},
+      {"beats_negative_lanes", "b.xml",
+       XML_HEAD XML_NET_OPEN
+       "<LinkList><link id=\"7\" lanes=\"-2\" length=\"100\"><begin node_id=\"a\"/>"
+       "<end node_id=\"b\"/><link_type name=\"Freeway\"/></link></LinkList>\n" XML_NET_CLOSE
+           XML_TAIL,
+       beats, {"b.xml:4: <link id=\"7\">: lanes must be positive"}},
+      {"beats_unknown_link_type", "b.xml",
+       XML_HEAD XML_NET_OPEN
+       "<LinkList><link id=\"7\" lanes=\"2\" length=\"100\"><begin node_id=\"a\"/>"
+       "<end node_id=\"b\"/><link_type name=\"Street\"/></link></LinkList>\n" XML_NET_CLOSE
+           XML_TAIL,
+       beats, {"b.xml:4: <link_type>: link type \"Street\" is not supported"}},
+      {"beats_split_above_one", "b.xml",
+       XML_HEAD XML_UNITS XML_NET_OPEN XML_LINKS XML_NET_CLOSE
+       "<SplitRatioSet><splitRatioProfile node_id=\"b\">\n"
+       "<splitratio link_in=\"1\" link_out=\"2\">0.5,1.2</splitratio>\n"
+       "</splitRatioProfile></SplitRatioSet>\n" XML_TAIL,
+       beats, {"b.xml:12: <splitratio>: value 1 is 1.2", "expected a split ratio in [0, 1]"}},
+      {"beats_nan_demand", "b.xml",
+       XML_HEAD XML_UNITS XML_NET_OPEN XML_LINKS XML_NET_CLOSE
+       "<DemandSet><demandProfile link_id_org=\"3\" dt=\"300\">\n"
+       "<demand vehicle_type_id=\"1\">0.1,nan</demand>\n"
+       "</demandProfile></DemandSet>\n" XML_TAIL,
+       beats, {"b.xml:12: <demand>: value 1: expected a non-negative number"}},
+      {"beats_cfl_violated", "b.xml",
+       XML_HEAD XML_UNITS XML_NET_OPEN XML_LINKS XML_NET_CLOSE
+       "<FundamentalDiagramSet><fundamentalDiagramProfile link_id=\"2\">\n"
+       "<fundamentalDiagram capacity=\"0.6\" free_flow_speed=\"60\" congestion_speed=\"5\"/>\n"
+       "</fundamentalDiagramProfile></FundamentalDiagramSet>\n" XML_TAIL,
+       beats, {"b.xml:", "CFL violated: at 216 km/h"}},
+      {"beats_jam_below_critical", "b.xml",
+       XML_HEAD XML_UNITS XML_NET_OPEN XML_LINKS XML_NET_CLOSE
+       "<FundamentalDiagramSet><fundamentalDiagramProfile link_id=\"1\">\n"
+       "<fundamentalDiagram capacity=\"0.5\" free_flow_speed=\"25\" jam_density=\"0.01\"/>\n"
+       "</fundamentalDiagramProfile></FundamentalDiagramSet>\n" XML_TAIL,
+       beats, {"b.xml:", "<link id=\"1\">: jam density 10 veh/km/lane is not above the critical"}},
+      {"beats_too_many_cells", "b.xml",
+       XML_HEAD XML_UNITS XML_NET_OPEN
+       "<LinkList><link id=\"7\" lanes=\"2\" length=\"1e12\"><begin node_id=\"a\"/>"
+       "<end node_id=\"b\"/><link_type name=\"Freeway\"/></link></LinkList>\n" XML_NET_CLOSE
+           XML_TAIL,
+       beats, {"b.xml", "at most 100000"}},
+
+      // --- CSV -----------------------------------------------------------------------------
+      {"csv_bad_cell", "p.csv", "t,q\n0,100\n300,1e3x\n", csv,
+       {"p.csv:3: expected a number, got \"1e3x\""}},
+      {"csv_ragged_row", "p.csv", "t,q\n0,100\n300\n", csv, {"p.csv:3: expected 2 values, got 1"}},
+
+      // --- PGM / CSV target images ---------------------------------------------------------
+      {"pgm_bad_magic", "t.pgm", "P3\n2 2\n255\n0 0 0 0\n", image,
+       {"t.pgm: malformed PGM: expected magic P2 or P5, got \"P3\""}},
+      {"pgm_truncated", "t.pgm", "P5\n4 4\n255\nabc", image,
+       {"t.pgm: malformed PGM: truncated, 4 x 4 pixels"}},
+      {"pgm_huge_header", "t.pgm", "P2\n1048576 1048576\n255\n0 1 2\n", image,
+       {"t.pgm: malformed PGM: truncated, 1048576 x 1048576 pixels"}},
+      {"pgm_bad_maxval", "t.pgm", "P2\n2 1\n70000\n0 1\n", image,
+       {"t.pgm: malformed PGM: expected a maxval in [1, 65535], got \"70000\""}},
+      {"pgm_pixel_above_maxval", "t.pgm", "P2\n2 1\n10\n3 11\n", image,
+       {"t.pgm: malformed PGM: expected a pixel value in [0, 10], got \"11\""}},
+      {"image_csv_out_of_range", "t.csv", "0,0.5\n0.25,1.5\n", image,
+       {"t.csv: row 2, column 2: expected a number in [0, 1], got 1.5"}},
+      {"image_bad_extension", "t.png", "\x89PNG", image,
+       {"t.png: expected a .pgm or .csv target image"}},
+
+      // --- env sections ----------------------------------------------------------------------
+      {"bay_bridge_zero_cells", "e.yaml", "env:\n  type: bay_bridge\n  cells: 0\n", bay_bridge_env,
+       {"e.yaml:3:", "env.cells: expected an integer >= 1, got \"0\""}},
+      {"bay_bridge_unreachable_target", "e.yaml",
+       "env:\n  target_mean: 0.8\n  target_amplitude: 0.5\n", bay_bridge_env,
+       {"e.yaml:3:", "env.target_amplitude: target_mean +- target_amplitude must stay in [0, 1]"}},
+      {"bay_bridge_cfl", "e.yaml",
+       "env:\n  length_mi: 1\n  cells: 100\n  decision_dt_s: 60\n  substeps: 1\n", bay_bridge_env,
+       {"e.yaml:5:", "env.substeps: CFL condition violated"}},
+      {"bay_bridge_bad_diagram", "e.yaml", "env:\n  road: {diagram: cubic}\n", bay_bridge_env,
+       {"e.yaml:2:", "env.road.diagram: expected one of greenshields, triangular, smooth"}},
+      {"painter_split_one", "e.yaml", "env:\n  type: painter\n  split_ratio: 1\n", painter_env,
+       {"e.yaml:3:", "env.split_ratio: expected a number in [0, 1), got \"1\""}},
+      {"painter_file_without_name", "e.yaml", "env:\n  target_pattern: file\n", painter_env,
+       {"env.target_file: target_pattern: file needs target_file"}},
+      {"painter_malformed_image", "e.yaml", "env:\n  target_pattern: file\n  target_file: bad.pgm\n",
+       painter_env, {"env.target_file:", "bad.pgm: malformed PGM: expected magic P2 or P5"},
+       "bad.pgm", "GIF89a"},
+      {"painter_ramp_out_of_range", "e.yaml", "env:\n  cells: 10\n  first_ramp_cell: 10\n",
+       painter_env, {"e.yaml:3:", "env.first_ramp_cell: expected an integer in [0, 9]"}},
+      {"freeway_bad_reward", "e.yaml", "env:\n  type: freeway\n  reward: speed\n", freeway_env,
+       {"e.yaml:3:", "env.reward: expected one of outflow, outflow_minus_vht, got \"speed\""}},
+      {"freeway_noise_out_of_range", "e.yaml", "env:\n  demand_noise: 2\n", freeway_env,
+       {"e.yaml:2:", "env.demand_noise: expected a number in [0, 1], got \"2\""}},
+      {"freeway_decision_not_multiple", "e.yaml", "env:\n  decision_dt_s: 30\n", freeway_env,
+       {"decision_dt_s 30", "must be a multiple of the scenario's sim_dt_s"}, nullptr, nullptr,
+       false},
+  };
+  return table;
+}
+
+// gtest prints a row by its name.
+void PrintTo(const Row& row, std::ostream* os) { *os << row.name; }
+
+class MalformedInput : public ::testing::TestWithParam<Row> {};
+
+TEST_P(MalformedInput, IsAnInputErrorNamingWhatWasExpected) {
+  const Row& row = GetParam();
+  const fs::path dir = scratch() / row.name;
+  fs::create_directories(dir);
+  const std::string path = (dir / row.file).string();
+  std::ofstream(path, std::ios::binary) << row.text;
+  if (row.aux_file) std::ofstream(dir / row.aux_file, std::ios::binary) << row.aux_text;
+
+  // Relative paths inside an env section (painter's target_file) are taken from the cwd.
+  const fs::path cwd = fs::current_path();
+  fs::current_path(dir);
+  std::string message;
+  bool input_error = false;
+  try {
+    row.load(path);
+  } catch (const InputError& e) {
+    input_error = true;
+    message = e.what();
+  } catch (const std::exception& e) {
+    message = std::string("another exception: ") + e.what();
+  }
+  fs::current_path(cwd);
+
+  ASSERT_TRUE(input_error) << (message.empty() ? "accepted without error" : message);
+  if (row.names_file) {
+    EXPECT_EQ(message.rfind(path, 0), 0u) << message;
+  }
+  for (const std::string& part : row.expect)
+    EXPECT_NE(message.find(part), std::string::npos) << "missing \"" << part << "\" in\n" << message;
+}
+
+TEST(MalformedInputTable, CoversEveryFormat) {
+  // At least 30 rows, and every format and env section present.
+  EXPECT_GE(rows().size(), 30u);
+  for (const char* prefix : {"yaml_", "set_", "scenario_", "beats_", "csv_", "pgm_", "image_",
+                             "bay_bridge_", "painter_", "freeway_"}) {
+    int n = 0;
+    for (const Row& r : rows()) n += std::string(r.name).rfind(prefix, 0) == 0;
+    EXPECT_GE(n, 1) << prefix;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Table, MalformedInput, ::testing::ValuesIn(rows()),
+                         [](const ::testing::TestParamInfo<Row>& info) {
+                           return std::string(info.param.name);
+                         });
+
+}  // namespace

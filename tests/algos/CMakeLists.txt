@@ -1,0 +1,6 @@
+foreach(t conjugate_gradient npo ppo)
+  lwrl_test(test_${t} SOURCES test_${t}.cpp LIBS lwrl_algos)
+  lwrl_use_torch(test_${t})
+endforeach()
+lwrl_test(test_bandit SOURCES test_bandit.cpp LIBS lwrl_experiments)
+lwrl_use_torch(test_bandit)

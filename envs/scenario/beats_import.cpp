@@ -350,12 +350,16 @@ class Importer {
         if (fd != net_.fd.end() && fd->second.capacity_vph_per_lane > 0)
           r.capacity_vph = fd->second.capacity_vph_per_lane * l.lanes;
         r.split = off_ramp_split(l, l.begin_node, outputs);
+        const std::string problem = profile_problem(r.split, 0, 1, "split");
+        if (!problem.empty()) fail(l, problem);
         s.off_ramps.push_back(r);
       }
     }
     // Mainline demand: on the head link or the Source feeding its upstream node; demand on
     // any other mainline link is an error.
     s.mainline_demand_vph = demand_into(*chain_.front(), head_node_);
+    const std::string problem = profile_problem(s.mainline_demand_vph, 0, HUGE_VAL, "demand");
+    if (!problem.empty()) fail(*chain_.front(), problem);
     for (const BeatsLink* l : chain_)
       if (l != chain_.front() && net_.demand_vph.count(l->id))
         throw InputError(net_.at(net_.demand_line.at(l->id)) + ": <demandProfile>: demand on "

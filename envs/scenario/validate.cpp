@@ -45,12 +45,13 @@ std::string cell_problem(const Cell& c, double sim_dt_s) {
 }
 
 std::string profile_problem(const Profile& p, double lo, double hi, const std::string& what) {
-  if (!(p.dt_s > 0)) return what + " profile dt_s must be positive, got " + num(p.dt_s);
+  if (!(p.dt_s > 0) || std::isinf(p.dt_s))
+    return what + " profile dt_s must be positive and finite, got " + num(p.dt_s);
   if (!std::isfinite(p.start_s)) return what + " profile start_s must be finite";
   if (p.values.empty()) return what + " profile has no values";
   for (std::size_t k = 0; k < p.values.size(); ++k) {
     const double v = p.values[k];
-    if (std::isnan(v) || v < lo || v > hi)
+    if (!std::isfinite(v) || v < lo || v > hi)
       return what + " value " + std::to_string(k) + " is " + num(v) + ", expected " +
              (lo == 0 && std::isinf(hi) ? std::string("a non-negative number")
                                         : "a number in [" + num(lo) + ", " + num(hi) + "]");

@@ -15,7 +15,7 @@ namespace lwrl {
 constexpr int kMaxCells = 100000;
 
 std::string cell_problem(const Cell& c, double sim_dt_s);
-// Every value of `p` in [lo, hi] and not NaN; `what` names the quantity ("demand", "split").
+// Every value of `p` finite and in [lo, hi]; `what` names the quantity ("demand", "split").
 std::string profile_problem(const Profile& p, double lo, double hi, const std::string& what);
 // Orders on_ramps and off_ramps by cell (stable), as Scenario requires.
 void sort_ramps_by_cell(Scenario& s);

@@ -41,14 +41,19 @@ Profile read_profile(const Config& parent, const std::string& key, double lo, do
                      const std::string& base_dir) {
   const Config p = parent.section(key);
   Profile out;
-  out.start_s = p.get<double>("start_s", 0.0, non_negative());
-  out.dt_s = p.get<double>("dt_s", 300.0, positive());
+  // Finite values only: an infinite demand (.inf) would fill the queues with infinity.
+  auto finite = [](Range r) {
+    r.hi_open = std::isinf(r.hi);
+    return r;
+  };
+  out.start_s = p.get<double>("start_s", 0.0, finite(non_negative()));
+  out.dt_s = p.get<double>("dt_s", 300.0, finite(positive()));
   const bool inline_values = p.has("values"), from_csv = p.has("csv");
   if (inline_values && from_csv) p.fail("csv", "give either values or csv, not both");
   if (!inline_values && !from_csv)
     p.fail("", "missing values (a list) or csv (a file name, with column)");
   if (inline_values) {
-    out.values = p.require<std::vector<double>>("values", between(lo, hi));
+    out.values = p.require<std::vector<double>>("values", finite(between(lo, hi)));
     if (out.values.empty()) p.fail("values", "expected at least one value");
     return out;
   }

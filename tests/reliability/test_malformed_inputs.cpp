@@ -172,6 +172,9 @@ const std::vector<Row>& rows() {
       {"scenario_negative_demand", "s.yaml",
        CELLS DEMAND "on_ramps:\n  - {cell: 1, demand_vph: {values: [-5]}}\n", scenario,
        {"s.yaml:", "on_ramps[0].demand_vph.values[0]: expected a non-negative number, got \"-5\""}},
+      {"scenario_infinite_demand", "s.yaml", CELLS "mainline_demand_vph: {values: [.inf]}\n",
+       scenario,
+       {"s.yaml:4:", "mainline_demand_vph.values[0]: expected a non-negative number, got \".inf\""}},
       {"scenario_ramp_cell_out_of_range", "s.yaml",
        CELLS DEMAND "on_ramps:\n  - {cell: 2, demand_vph: {values: [500]}}\n", scenario,
        {"s.yaml:6:", "on_ramps[0].cell: expected an integer in [0, 1], got \"2\""}},
@@ -245,6 +248,12 @@ const std::vector<Row>& rows() {
        "<demand vehicle_type_id=\"1\">0.1,nan</demand>\n"
        "</demandProfile></DemandSet>\n" XML_TAIL,
        beats, {"b.xml:12: <demand>: value 1: expected a non-negative number"}},
+      {"beats_infinite_demand", "b.xml",
+       XML_HEAD XML_UNITS XML_NET_OPEN XML_LINKS XML_NET_CLOSE
+       "<DemandSet><demandProfile link_id_org=\"1\" knob=\"10\">\n"
+       "<demand vehicle_type_id=\"1\">1e307</demand>\n"
+       "</demandProfile></DemandSet>\n" XML_TAIL,
+       beats, {"b.xml:6: <link id=\"1\">: demand value 0 is inf, expected a non-negative number"}},
       {"beats_cfl_violated", "b.xml",
        XML_HEAD XML_UNITS XML_NET_OPEN XML_LINKS XML_NET_CLOSE
        "<FundamentalDiagramSet><fundamentalDiagramProfile link_id=\"2\">\n"

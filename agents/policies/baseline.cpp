@@ -158,6 +158,7 @@ class ValueNetBaseline final : public Baseline {
     ret_mean_ = y.mean().item<double>();
     ret_std_ = n > 1 ? std::max(y.std().item<double>(), 1e-6) : 1.0;
     const torch::Tensor target = (y - ret_mean_) / ret_std_;
+    rng_.reseed(cfg_.seed * 1000003ull + static_cast<uint64_t>(fits_++));  // resumable shuffles
     std::vector<int64_t> perm(n);
     for (int64_t i = 0; i < n; ++i) perm[i] = i;
     for (int e = 0; e < cfg_.epochs; ++e) {
@@ -179,12 +180,21 @@ class ValueNetBaseline final : public Baseline {
   std::string to_bytes() override {
     std::vector<torch::Tensor> ts{torch::tensor({ret_mean_, ret_std_}, torch::kFloat64)};
     for (auto& p : net_->parameters()) ts.push_back(p.detach());
+    // Adam's moments and the fit count, so that a resumed run fits exactly as an uninterrupted one.
+    torch::serialize::OutputArchive archive;
+    opt_.save(archive);
+    std::ostringstream os;
+    archive.save_to(os);
+    const std::string adam = os.str();
+    ts.push_back(torch::tensor({fits_}, torch::kInt64));
+    ts.push_back(torch::from_blob(const_cast<char*>(adam.data()),
+                                  {static_cast<int64_t>(adam.size())}, torch::kUInt8).clone());
     return tensors_to_bytes(ts);
   }
   void from_bytes(const std::string& bytes) override {
     auto ts = tensors_from_bytes(bytes, "value-net baseline");
     auto params = net_->parameters();
-    if (ts.size() != params.size() + 1 || ts[0].numel() != 2)
+    if (ts.size() != params.size() + 3 || ts[0].numel() != 2)
       throw InputError("value-net baseline: saved state does not match this network");
     for (std::size_t i = 0; i < params.size(); ++i)
       if (ts[i + 1].sizes() != params[i].sizes())
@@ -194,6 +204,13 @@ class ValueNetBaseline final : public Baseline {
     for (std::size_t i = 0; i < params.size(); ++i) params[i].copy_(ts[i + 1]);
     ret_mean_ = ts[0][0].item<double>();
     ret_std_ = ts[0][1].item<double>();
+    fits_ = ts[params.size() + 1].item<int64_t>();
+    const torch::Tensor adam = ts[params.size() + 2].contiguous();
+    std::istringstream is(std::string(reinterpret_cast<const char*>(adam.data_ptr<uint8_t>()),
+                                      static_cast<std::size_t>(adam.numel())));
+    torch::serialize::InputArchive archive;
+    archive.load_from(is);
+    opt_.load(archive);
   }
 
  private:
@@ -201,6 +218,7 @@ class ValueNetBaseline final : public Baseline {
   ValueNet net_;
   torch::optim::Adam opt_;
   Rng rng_;
+  int64_t fits_ = 0;
   double ret_mean_ = 0.0, ret_std_ = 1.0;
 };
 

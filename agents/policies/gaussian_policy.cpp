@@ -72,6 +72,15 @@ GaussianPolicyImpl::GaussianPolicyImpl(const PolicyConfig& cfg, const EnvSpec& s
   }
   if (!state_log_std)
     log_std = register_parameter("log_std", torch::full({act_size_}, cfg.init_log_std));
+  if (cfg.init_mean != 0.0) {  // the output bias sets the initial mean
+    torch::NoGradGuard ng;
+    if (mlp) {
+      mlp->layers().back()->bias.fill_(cfg.init_mean);
+    } else {
+      heads->mean_bias.fill_(cfg.init_mean);
+      if (heads->ref_mean_bias.defined()) heads->ref_mean_bias.fill_(cfg.init_mean);
+    }
+  }
 }
 
 void GaussianPolicyImpl::refresh_obs_buffers() {

@@ -27,6 +27,7 @@ PolicyConfig PolicyConfig::read(const Config& s) {
   c.per_ramp_log_std = s.get<bool>("per_ramp_log_std", c.per_ramp_log_std);
   c.normalize_obs = s.get<bool>("normalize_obs", c.normalize_obs);
   c.last_layer_scale = s.get<double>("last_layer_scale", c.last_layer_scale, positive());
+  c.init_mean = s.get<double>("init_mean", c.init_mean);
   return c;
 }
 

@@ -20,7 +20,10 @@ struct PolicyConfig {
   // the mean); false -> a state-independent log-std parameter per action element.
   bool per_ramp_log_std = false;
   bool normalize_obs = true;
-  double last_layer_scale = 0.01;  // initial output-layer weights x this: means start near 0
+  double last_layer_scale = 0.01;
+  // Initial policy-space mean (the output bias): 0 is the middle of the action box, 1 its top
+  // (for ramp metering: start from the maximum rate, i.e. from no metering).
+  double init_mean = 0.0;  // initial output-layer weights x this: means start near 0
   static PolicyConfig read(const Config& section);  // defaults for every key
 };
 

@@ -1,0 +1,37 @@
+# The MWR experiment on the imported shared BeATS scenario (needs the BeATS files).
+# I-210 East ramp metering (paper, "Optimal ramp metering control"): 167 cells x 3 features,
+# 29 metered on-ramps, a decision every 32 s over 4 h from 12:00 after a 30 min warm-up;
+# reward = vehicles leaving the network. Conv1D encoder + per-ramp heads trained with Mutual
+# Weight Regularization (W_j per ramp, reference W_0, penalty alpha/2 sum ||W_j - W_0||^2).
+name: beats210e_mwr
+seed: 0
+env:
+  type: freeway
+  scenario: beats:210E_generated.xml   # $LWRL_BEATS_DIR or ../shared/data/beats
+  reward: outflow
+  demand_noise: 0.02
+policy:
+  network: conv
+  channels: [16, 16, 8]
+  kernels: [5, 5, 5]
+  heads: mwr
+  mwr_alpha: 1.0
+  init_mean: 1.0        # start from the maximum rate (no metering)
+  init_log_std: -1.0
+baseline:
+  type: linear
+algo:
+  name: trpo
+  discount: 0.99
+  gae_lambda: 0.97
+  step_size: 0.01
+  cg_damping: 0.1
+  fvp_subsample: 5
+train:
+  iterations: 60
+  batch_size: 3600      # 8 episodes of 450 decisions
+  num_envs: 8
+  env_threads: 2
+eval:
+  episodes: 5
+  controllers: [norm, alinea]

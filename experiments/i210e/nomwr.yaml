@@ -1,0 +1,35 @@
+# I-210 East ramp metering (paper, "Optimal ramp metering control"): 167 cells x 3 features,
+# 29 metered on-ramps, a decision every 32 s over 4 h from 12:00 after a 30 min warm-up;
+# reward = vehicles leaving the network. Conv1D encoder + per-ramp last layer as MWR, but with
+# one head shared by every ramp (the paper's NoMWR: plain parameter sharing).
+name: i210e_nomwr
+seed: 0
+env:
+  type: freeway
+  scenario: i210e
+  reward: outflow
+  demand_noise: 0.02
+policy:
+  network: conv
+  channels: [16, 16, 8]
+  kernels: [5, 5, 5]
+  heads: shared
+  init_mean: 1.0        # start from the maximum rate (no metering)
+  init_log_std: -1.0
+baseline:
+  type: linear
+algo:
+  name: trpo
+  discount: 0.99
+  gae_lambda: 0.97
+  step_size: 0.01
+  cg_damping: 0.1
+  fvp_subsample: 5
+train:
+  iterations: 60
+  batch_size: 3600      # 8 episodes of 450 decisions
+  num_envs: 8
+  env_threads: 2
+eval:
+  episodes: 5
+  controllers: [norm, alinea]

@@ -23,11 +23,14 @@ struct Reader {
   BeatsNetwork& net;
   std::string text;  // the file, for line numbers
 
-  int line_of(const pugi::xml_node& n) const {
-    const std::ptrdiff_t off = n.offset_debug();
+  // pugixml's offsets are into its own buffer, which it re-encodes (to UTF-8) when it guesses
+  // another encoding: they can lie past the end of `text`, so they are clamped.
+  int line_of(std::ptrdiff_t off) const {
     if (off < 0) return 0;
-    return 1 + static_cast<int>(std::count(text.begin(), text.begin() + off, '\n'));
+    const std::ptrdiff_t end = std::min<std::ptrdiff_t>(off, static_cast<std::ptrdiff_t>(text.size()));
+    return 1 + static_cast<int>(std::count(text.begin(), text.begin() + end, '\n'));
   }
+  int line_of(const pugi::xml_node& n) const { return line_of(n.offset_debug()); }
   std::string where(const pugi::xml_node& n) const {
     std::string tag = std::string("<") + n.name();
     if (n.attribute("id")) tag += std::string(" id=\"") + n.attribute("id").value() + "\"";
@@ -239,9 +242,7 @@ BeatsNetwork read_beats_xml(const std::string& path) {
   pugi::xml_document doc;
   const pugi::xml_parse_result ok = doc.load_buffer(r.text.data(), r.text.size());
   if (!ok) {
-    const int line =
-        1 + static_cast<int>(std::count(r.text.begin(), r.text.begin() + ok.offset, '\n'));
-    throw InputError(net.at(line) + ": malformed XML: " + ok.description());
+    throw InputError(net.at(r.line_of(ok.offset)) + ": malformed XML: " + ok.description());
   }
   const pugi::xml_node root = doc.child("scenario");
   if (!root) throw InputError(path + ": not a BeATS scenario (no <scenario> root element)");

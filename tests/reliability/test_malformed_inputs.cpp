@@ -85,7 +85,7 @@ void freeway_env(const std::string& p) {
 struct Row {
   const char* name;
   const char* file;      // written in the scratch folder
-  const char* text;
+  std::string text;      // may hold NUL bytes
   Loader load;
   std::vector<std::string> expect;  // substrings of the message (besides the file name)
   const char* aux_file = nullptr;   // a second file the first one refers to
@@ -213,6 +213,10 @@ const std::vector<Row>& rows() {
        {"b.xml:2: malformed XML: No document element found"}},
       {"beats_truncated", "b.xml", XML_HEAD XML_UNITS XML_NET_OPEN "<LinkList>\n<link id=\"1\" la",
        beats, {"b.xml:6: malformed XML"}},
+      // Found by fuzz_beats_xml: "<\0" makes pugixml read UTF-16, whose UTF-8 form is longer
+      // than the file, so the error offset pointed past the text (heap-buffer-overflow).
+      {"beats_utf16_garbage", "b.xml", std::string("<\0?", 3) + std::string(78, '\xff') + "xpl <",
+       beats, {"b.xml:1: malformed XML"}},
       {"beats_missing_linklist", "b.xml", XML_HEAD XML_NET_OPEN XML_NET_CLOSE XML_TAIL, beats,
        {"b.xml:3: <network id=\"1\">: missing <LinkList>"}},
       {"beats_link_without_length", "b.xml",

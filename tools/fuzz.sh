@@ -44,7 +44,9 @@ for t in "${targets[@]}"; do
   log=$BUILD_DIR/logs/$t.log
   # -fork keeps going after a finding; each crash input is saved under findings/.
   max_len=()
-  [[ $t == beats_xml ]] && max_len=(-max_len=100000)  # 210E (430 kB) is read truncated
+  # The big seeds (210E: 430 kB, i210e YAML: 155 kB) are mutated as truncated prefixes.
+  [[ $t == beats_xml ]] && max_len=(-max_len=100000)
+  [[ $t == scenario_yaml ]] && max_len=(-max_len=30000)
   "$exe" "$corpus/$t" "${max_len[@]}" -max_total_time="$secs" -timeout=10 -rss_limit_mb=2048 \
     -malloc_limit_mb=1024 -fork=1 -ignore_crashes=1 -ignore_timeouts=1 \
     -ignore_ooms=1 -artifact_prefix="$found/" >"$log" 2>&1 || true

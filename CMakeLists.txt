@@ -4,6 +4,7 @@ project(lwrl LANGUAGES C CXX VERSION 0.1.0)
 # Options (DESIGN.md): MPI is built when found, tests and benchmarks can be switched off.
 option(LWRL_BUILD_TESTS "Build the gtest suite" ON)
 option(LWRL_BUILD_BENCH "Build the Google Benchmark executables" ON)
+option(LWRL_BUILD_FUZZ "Build the libFuzzer targets in tools/fuzz (clang only)" OFF)
 set(LWRL_WITH_MPI "AUTO" CACHE STRING "MPI support: AUTO, ON or OFF")
 set(LWRL_SANITIZE "" CACHE STRING "Sanitizers, e.g. address,undefined")
 
@@ -52,6 +53,9 @@ add_subdirectory(agents)
 add_subdirectory(algos)
 add_subdirectory(experiments)
 add_subdirectory(tools)
+if(LWRL_BUILD_FUZZ)
+  add_subdirectory(tools/fuzz)
+endif()
 
 if(LWRL_BUILD_TESTS)
   enable_testing()

@@ -12,9 +12,10 @@ AlgoConfig AlgoConfig::read(const Config& c) {
   a.gae_lambda = c.get("gae_lambda", a.gae_lambda, between(0, 1));
   a.center_advantages = c.get("center_advantages", a.center_advantages);
   a.entropy_coef = c.get("entropy_coef", a.entropy_coef, non_negative());
-  const bool npo = a.name == "trpo" || a.name == "tnpg";
-  if (npo || a.name == "ppo_penalty") a.step_size = c.get("step_size", a.step_size, positive());
-  if (npo) {
+  // Every key is read whatever the algorithm (one set of settings, CleanRL style), so that
+  // --set algo.name=... switches algorithms without editing the file.
+  a.step_size = c.get("step_size", a.step_size, positive());
+  {
     a.cg_iters = c.get("cg_iters", a.cg_iters, at_least(1));
     a.cg_damping = c.get("cg_damping", a.cg_damping, non_negative());
     a.backtrack_ratio = c.get("backtrack_ratio", a.backtrack_ratio, Range{0, 1, true, true});
@@ -22,9 +23,8 @@ AlgoConfig AlgoConfig::read(const Config& c) {
     a.accept_violation = c.get("accept_violation", a.accept_violation);
     a.fvp_subsample = c.get("fvp_subsample", a.fvp_subsample, at_least(1));
   }
-  if (a.name == "vpg" || a.name == "ppo_clip")
-    a.learning_rate = c.get("learning_rate", a.learning_rate, positive());
-  if (a.name == "ppo_clip") {
+  a.learning_rate = c.get("learning_rate", a.learning_rate, positive());
+  {
     a.epochs = c.get("epochs", a.epochs, at_least(1));
     a.minibatches = c.get("minibatches", a.minibatches, at_least(1));
     a.clip_range = c.get("clip_range", a.clip_range, positive());
@@ -33,7 +33,7 @@ AlgoConfig AlgoConfig::read(const Config& c) {
     a.normalize_minibatch_advantages =
         c.get("normalize_minibatch_advantages", a.normalize_minibatch_advantages);
   }
-  if (a.name == "ppo_penalty") {
+  {
     a.initial_penalty = c.get("initial_penalty", a.initial_penalty, positive());
     a.min_penalty = c.get("min_penalty", a.min_penalty, positive());
     a.max_penalty = c.get("max_penalty", a.max_penalty, positive());

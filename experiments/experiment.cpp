@@ -19,12 +19,16 @@ TrainConfig TrainConfig::read(const Config& c) {
 }
 
 EvalConfig EvalConfig::read(const Config& c, const std::string& env_type) {
-  EvalConfig e{5, 1000000, {}, c};
+  EvalConfig e{5, 1000000, {}, {}, c};
   e.episodes = c.get("episodes", e.episodes, at_least(1));
   e.seed = c.get("seed", e.seed);
   std::vector<std::string> fallback;
   if (env_type == "freeway") fallback = {"norm", "alinea"};
   e.controllers = c.get("controllers", fallback);
+  e.env_set = c.get("env_set", e.env_set);
+  for (const auto& kv : e.env_set)
+    if (kv.find('=') == std::string::npos || kv.find('=') == 0)
+      c.fail("env_set", "expected entries key=value (env keys), got \"" + kv + "\"");
   for (std::size_t i = 0; i < e.controllers.size(); ++i) {
     const auto& n = e.controllers[i];
     if (n != "norm" && n != "alinea" && n != "fixed")
@@ -37,7 +41,8 @@ EvalConfig EvalConfig::read(const Config& c, const std::string& env_type) {
 
 Experiment Experiment::load(const std::string& path, const std::vector<std::string>& overrides,
                             int64_t seed) {
-  Experiment x{path, "", "", "", 0, Config::load_file(path, overrides), nullptr, {}, {}, {}, {}, {}};
+  Experiment x{path, "", "", "", 0, Config::load_file(path, overrides), nullptr, nullptr,
+               {}, {}, {}, {}, {}};
   x.dir = std::filesystem::path(path).parent_path().string();
   if (x.dir.empty()) x.dir = ".";
   const Config& c = x.root;
@@ -55,6 +60,13 @@ Experiment Experiment::load(const std::string& path, const std::vector<std::stri
   x.algo = AlgoConfig::read(c.optional_section("algo"));
   x.train = TrainConfig::read(c.optional_section("train"));
   x.eval = EvalConfig::read(c.optional_section("eval"), x.env_type);
+  x.eval_env_factory = x.env_factory;
+  if (!x.eval.env_set.empty()) {
+    std::vector<std::string> with_eval = overrides;
+    for (const auto& kv : x.eval.env_set) with_eval.push_back("env." + kv);
+    const Config ec = Config::load_file(path, with_eval);
+    x.eval_env_factory = make_env_factory(ec.section("env"), x.dir);
+  }
   // The expert controllers are built once here so that their options are validated now.
   const auto probe = x.env_factory();
   for (const auto& name : x.eval.controllers)

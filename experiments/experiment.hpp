@@ -29,6 +29,9 @@ struct EvalConfig {
   int episodes = 5;                       // deterministic evaluation episodes, seeds below
   uint64_t seed = 1000000;                // evaluation seeds: seed, seed + 1, ...
   std::vector<std::string> controllers;   // expert baselines to compare with (norm, alinea, fixed)
+  // Overrides of env keys for evaluation only, e.g. ["demand_noise=0.02"]: train on the
+  // deterministic day, evaluate over K noisy days.
+  std::vector<std::string> env_set;
   Config section;                         // eval: section; eval.<controller>: its options
   static EvalConfig read(const Config& c, const std::string& env_type);
 };
@@ -37,7 +40,8 @@ struct Experiment {
   std::string file, dir, name, env_type;
   uint64_t seed = 0;
   Config root;            // the whole document (env section kept for factories)
-  EnvFactory env_factory;
+  EnvFactory env_factory;       // training env
+  EnvFactory eval_env_factory;  // evaluation env (env_factory with eval.env_set applied)
   PolicyConfig policy;
   BaselineConfig baseline;
   AlgoConfig algo;

@@ -19,15 +19,15 @@ std::vector<Evaluation> evaluate_experiment(
     const Experiment& exp, const std::vector<std::pair<std::string, Controller*>>& learned,
     int episodes) {
   std::vector<Evaluation> evals;
-  const auto env = exp.env_factory();
+  const auto env = exp.eval_env_factory();
   for (const auto& name : exp.eval.controllers) {
     auto c = make_controller(name, exp.eval.section.optional_section(name), *env);
-    evals.push_back(evaluate(exp.env_factory, *c, episodes, exp.eval.seed));
+    evals.push_back(evaluate(exp.eval_env_factory, *c, episodes, exp.eval.seed));
     evals.back().label = display_label(name);
     log().info("evaluated {} over {} episodes", evals.back().label, episodes);
   }
   for (const auto& [label, c] : learned) {
-    evals.push_back(evaluate(exp.env_factory, *c, episodes, exp.eval.seed));
+    evals.push_back(evaluate(exp.eval_env_factory, *c, episodes, exp.eval.seed));
     evals.back().label = label;
     log().info("evaluated {} over {} episodes", label, episodes);
   }

@@ -10,6 +10,7 @@ PKGS=(
   libgtest-dev libgmock-dev libcli11-dev libpugixml-dev libbenchmark-dev
   python3-torch python3-numpy python3-matplotlib
   openmpi-bin libopenmpi-dev
+  clang libclang-rt-14-dev llvm
 )
 
 missing=()

@@ -1,14 +1,14 @@
 # I-210 East ramp metering (paper, "Optimal ramp metering control"): 167 cells x 3 features,
 # 29 metered on-ramps, a decision every 32 s over 4 h from 12:00 after a 30 min warm-up;
-# reward = vehicles leaving the network. Conv1D encoder + per-ramp heads trained with Mutual
+# reward = vehicles leaving the network minus the vehicle-hours spent (the paper: outflow only). Conv1D encoder + per-ramp heads trained with Mutual
 # Weight Regularization (W_j per ramp, reference W_0, penalty alpha/2 sum ||W_j - W_0||^2).
 name: i210e_mwr
 seed: 0
 env:
   type: freeway
   scenario: i210e
-  reward: outflow
-  demand_noise: 0.02
+  reward: outflow_minus_vht   # vehicles out minus vehicle-hours spent, per 32 s
+  demand_noise: 0.0           # train on the deterministic day ...
 policy:
   network: conv
   channels: [16, 16, 8]
@@ -18,7 +18,9 @@ policy:
   init_mean: 1.0        # start from the maximum rate (no metering)
   init_log_std: -1.0
 baseline:
-  type: linear
+  type: value_net
+  hidden: [64, 64]
+  epochs: 10
 algo:
   name: trpo
   discount: 0.99
@@ -34,3 +36,4 @@ train:
 eval:
   episodes: 5
   controllers: [norm, alinea]
+  env_set: [demand_noise=0.02]  # ... evaluate over noisy days

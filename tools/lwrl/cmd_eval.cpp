@@ -40,7 +40,7 @@ int eval(const EvalArgs& a) {
     c = load_policy(pt, exp, label);
   }
   const int episodes = a.episodes > 0 ? a.episodes : exp.eval.episodes;
-  Evaluation e = evaluate(exp.env_factory, *c, episodes,
+  Evaluation e = evaluate(exp.eval_env_factory, *c, episodes,
                           a.seed >= 0 ? static_cast<uint64_t>(a.seed) : exp.eval.seed);
   e.label = label;
   const std::string out = !a.out.empty() ? a.out : !a.run_dir.empty() ? a.run_dir : ".";

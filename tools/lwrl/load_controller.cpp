@@ -8,12 +8,12 @@ namespace lwrl::cli {
 
 std::unique_ptr<Controller> load_policy(const std::string& policy_pt, const Experiment& exp,
                                         const std::string& label) {
-  const auto env = exp.env_factory();
+  const auto env = exp.eval_env_factory();
   return std::make_unique<TorchScriptController>(policy_pt, env->spec(), label);
 }
 
 std::unique_ptr<Controller> load_expert(const std::string& name, const Experiment& exp) {
-  const auto env = exp.env_factory();
+  const auto env = exp.eval_env_factory();
   return make_controller(name, exp.eval.section.optional_section(name), *env);
 }
 

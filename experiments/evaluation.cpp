@@ -109,17 +109,17 @@ std::string format_table(const std::vector<ComparisonRow>& rows) {
   char line[512];
   const bool traffic = !rows.empty() && rows.front().traffic;
   if (traffic) {
-    std::snprintf(line, sizeof line, "%-12s %20s %22s %16s %18s %9s %9s %8s\n", "approach",
-                  "veh.hr (lower)", "veh.mi (higher)", "speed mph", "delay veh.hr", "dVHT%",
-                  "dVMT%", "ALINEA%");
+    std::snprintf(line, sizeof line, "%-14s %20s %22s %16s %18s %9s %9s %8s %20s\n",
+                  "approach", "veh.hr (lower)", "veh.mi (higher)", "speed mph", "delay veh.hr",
+                  "dVHT%", "dVMT%", "ALINEA%", "return");
     os << line;
     for (const auto& r : rows) {
-      std::snprintf(line, sizeof line, "%-12s %20s %22s %16s %18s %9s %9s %8s\n",
+      std::snprintf(line, sizeof line, "%-14s %20s %22s %16s %18s %9s %9s %8s %20s\n",
                     r.label.c_str(), fmt_interval(r.vht, 0).c_str(),
                     fmt_interval(r.vmt, 0).c_str(), fmt_interval(r.speed, 2).c_str(),
                     fmt_interval(r.delay, 0).c_str(), fmt(r.vht_change_pct, 2).c_str(),
                     fmt(r.vmt_change_pct, 2).c_str(),
-                    fmt(100.0 * r.share_of_alinea_vht, 0).c_str());
+                    fmt(100.0 * r.share_of_alinea_vht, 0).c_str(), fmt_interval(r.ret, 2).c_str());
       os << line;
     }
   } else {

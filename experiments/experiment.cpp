@@ -15,6 +15,7 @@ TrainConfig TrainConfig::read(const Config& c) {
   t.env_threads = c.get("env_threads", t.env_threads, at_least(1));
   t.torch_threads = c.get("torch_threads", t.torch_threads, at_least(1));
   t.checkpoint_every = c.get("checkpoint_every", t.checkpoint_every, at_least(1));
+  t.eval_every = c.get("eval_every", t.eval_every, at_least(0));
   return t;
 }
 

@@ -22,6 +22,7 @@ struct TrainConfig {
   int env_threads = 2;      // threads stepping them
   int torch_threads = 1;    // intra-op threads of LibTorch (1: parallelise over envs instead)
   int checkpoint_every = 1; // iterations between checkpoints
+  int eval_every = 5;       // iterations between deterministic evaluation episodes (0: never)
   static TrainConfig read(const Config& c);
 };
 

@@ -9,7 +9,9 @@
 #include "core/checkpoint.hpp"
 #include "core/log.hpp"
 #include "core/rng.hpp"
+#include "core/episode.hpp"
 #include "core/torch/tensor_view.hpp"
+#include "experiments/policy_controller.hpp"
 
 namespace lwrl {
 
@@ -36,7 +38,8 @@ const std::vector<std::string>& Trainer::progress_columns() {
       "AverageEpisodeLength", "EnvSteps", "ItrTime", "Time", "SampleTime", "UpdateTime",
       "StepsPerSecond", "MeanKL", "Entropy", "LossBefore", "LossAfter", "dLoss",
       "ExplainedVariance", "Backtracks", "StepAccepted", "InitialStepSize", "ClipFraction",
-      "Epochs", "Penalty", "PenaltyTries", "Regularizer", "VHT", "VMT", "AvgSpeed", "Delay"};
+      "Epochs", "Penalty", "PenaltyTries", "Regularizer", "VHT", "VMT", "AvgSpeed", "Delay",
+      "EvalReturn", "EvalVHT"};
   return cols;
 }
 
@@ -147,6 +150,15 @@ ProgressRow Trainer::iterate() {
   {
     torch::NoGradGuard g;
     row["Regularizer"] = policy_->regularizer().item<double>();
+  }
+  // The deterministic policy (the mean action) on the first evaluation seed: its learning curve.
+  const int every = exp_.train.eval_every;
+  if (every > 0 && ((next_iteration_ + 1) % every == 0 || next_iteration_ + 1 == exp_.train.iterations)) {
+    if (!eval_env_) eval_env_ = exp_.env_factory();
+    PolicyController mean_policy(policy_, "policy");
+    const EpisodeResult e = run_episode(*eval_env_, mean_policy, exp_.eval.seed);
+    row["EvalReturn"] = e.total_return;
+    if (e.metrics.valid) row["EvalVHT"] = e.metrics.vht();
   }
   return row;
 }

@@ -52,6 +52,7 @@ class Trainer {
   const Experiment& exp_;
   RunDir run_;
   std::unique_ptr<VecEnv> venv_;
+  std::unique_ptr<Env> eval_env_;  // for the deterministic evaluation episode (eval_every)
   GaussianPolicy policy_{nullptr};
   std::unique_ptr<Baseline> baseline_;
   std::unique_ptr<Algorithm> algo_;

@@ -21,14 +21,15 @@ baseline:
   hidden: [64, 64]
   epochs: 10
 algo:
-  name: trpo
+  name: ppo_clip        # (TRPO's line search accepted only tiny steps on this task: see README)
   discount: 0.99
-  gae_lambda: 0.97
-  step_size: 0.01
-  cg_damping: 0.1
-  fvp_subsample: 5
+  gae_lambda: 0.95
+  learning_rate: 0.0006
+  epochs: 10
+  minibatches: 32
+  clip_range: 0.2
 train:
-  iterations: 60
+  iterations: 200
   batch_size: 3600      # 8 episodes of 450 decisions
   num_envs: 8
   env_threads: 2

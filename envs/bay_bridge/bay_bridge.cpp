@@ -1,4 +1,5 @@
 #include "envs/bay_bridge/bay_bridge.hpp"
+#include "envs/lwr/domain_config.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -26,12 +27,7 @@ lwr::RoadConfig BayBridgeConfig::default_road() {
 BayBridgeConfig BayBridgeConfig::read(const Config& env) {
   BayBridgeConfig c;
   env.get<std::string>("type", "bay_bridge");  // the registry's key
-  c.length_mi = env.get<double>("length_mi", c.length_mi, positive());
-  c.cells = env.get<int>("cells", c.cells, at_least(1));
-  c.decision_dt_s = env.get<double>("decision_dt_s", c.decision_dt_s, positive());
-  c.substeps = env.get<int>("substeps", c.substeps, at_least(1));
-  c.horizon = env.get<int>("horizon", c.horizon, at_least(1));
-  c.road = lwr::RoadConfig::read(env.optional_section("road"), c.road);
+  lwr::read_domain(env, c, 1);
   c.max_inflow_vph = env.get<double>("max_inflow_vph", c.max_inflow_vph, positive());
   c.arrival_mean_vph = env.get<double>("arrival_mean_vph", c.arrival_mean_vph, non_negative());
   c.arrival_amplitude_vph =

@@ -1,4 +1,5 @@
 #include "envs/painter/painter.hpp"
+#include "envs/lwr/domain_config.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -19,12 +20,7 @@ lwr::RoadConfig PainterConfig::default_road() {
 PainterConfig PainterConfig::read(const Config& env) {
   PainterConfig c;
   env.get<std::string>("type", "painter");  // the registry's key
-  c.length_mi = env.get<double>("length_mi", c.length_mi, positive());
-  c.cells = env.get<int>("cells", c.cells, at_least(2));
-  c.decision_dt_s = env.get<double>("decision_dt_s", c.decision_dt_s, positive());
-  c.substeps = env.get<int>("substeps", c.substeps, at_least(1));
-  c.horizon = env.get<int>("horizon", c.horizon, at_least(1));
-  c.road = lwr::RoadConfig::read(env.optional_section("road"), c.road);
+  lwr::read_domain(env, c, 2);
   c.upstream_inflow_vph = env.get<double>("upstream_inflow_vph", c.upstream_inflow_vph, non_negative());
   c.ramp_spacing = env.get<int>("ramp_spacing", c.ramp_spacing, at_least(1));
   c.first_ramp_cell = env.get<int>("first_ramp_cell", c.first_ramp_cell, between(0, c.cells - 1));

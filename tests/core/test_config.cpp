@@ -1,19 +1,14 @@
 // Config: each kind of bad input gives an error naming file, line and key path.
 #include <gtest/gtest.h>
 
+#include "tests/support/test_support.hpp"
+
 #include "core/config.hpp"
 
 using namespace lwrl;
 
 namespace {
-std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "(no error)";
-}
+using lwrl::testing::input_error_of;
 
 struct AlgoConfig {
   double step_size;
@@ -49,47 +44,47 @@ TEST(Config, ReadsValuesAndDefaults) {
 }
 
 TEST(Config, WrongTypeNamesFileLineAndKey) {
-  EXPECT_EQ(error_of([] { load("# comment\nalgo:\n  step_size: abc\n"); }),
+  EXPECT_EQ(input_error_of([] { load("# comment\nalgo:\n  step_size: abc\n"); }),
             "i210e.yaml:3: algo.step_size: expected a positive number, got \"abc\"");
 }
 
 TEST(Config, OutOfRange) {
-  EXPECT_EQ(error_of([] { load("algo:\n  step_size: -1\n"); }),
+  EXPECT_EQ(input_error_of([] { load("algo:\n  step_size: -1\n"); }),
             "i210e.yaml:2: algo.step_size: expected a positive number, got \"-1\"");
-  EXPECT_EQ(error_of([] { load("algo:\n  step_size: 1\n  iterations: 0\n"); }),
+  EXPECT_EQ(input_error_of([] { load("algo:\n  step_size: 1\n  iterations: 0\n"); }),
             "i210e.yaml:3: algo.iterations: expected an integer >= 1, got \"0\"");
 }
 
 TEST(Config, IntegerExpected) {
-  EXPECT_EQ(error_of([] { load("algo:\n  step_size: 1\n  iterations: 2.5\n"); }),
+  EXPECT_EQ(input_error_of([] { load("algo:\n  step_size: 1\n  iterations: 2.5\n"); }),
             "i210e.yaml:3: algo.iterations: expected an integer >= 1, got \"2.5\"");
 }
 
 TEST(Config, MissingRequiredKey) {
-  EXPECT_EQ(error_of([] { load("algo:\n  iterations: 3\n"); }),
+  EXPECT_EQ(input_error_of([] { load("algo:\n  iterations: 3\n"); }),
             "i210e.yaml:2: algo.step_size: missing required key (expected a positive number)");
-  EXPECT_EQ(error_of([] { load("env: {}\n"); }),
+  EXPECT_EQ(input_error_of([] { load("env: {}\n"); }),
             "i210e.yaml:1: algo: missing required section");
 }
 
 TEST(Config, UnknownKey) {
-  EXPECT_EQ(error_of([] { load("algo:\n  step_size: 1\n  stepsize: 2\n"); }),
+  EXPECT_EQ(input_error_of([] { load("algo:\n  step_size: 1\n  stepsize: 2\n"); }),
             "i210e.yaml:3: algo.stepsize: unknown key");
-  EXPECT_EQ(error_of([] { load("algo:\n  step_size: 1\nextra: 2\n"); }),
+  EXPECT_EQ(input_error_of([] { load("algo:\n  step_size: 1\nextra: 2\n"); }),
             "i210e.yaml:3: extra: unknown key");
 }
 
 TEST(Config, BadChoiceAndBadList) {
-  EXPECT_EQ(error_of([] { load("algo:\n  step_size: 1\n  name: sac\n"); }),
+  EXPECT_EQ(input_error_of([] { load("algo:\n  step_size: 1\n  name: sac\n"); }),
             "i210e.yaml:3: algo.name: expected one of trpo, ppo, got \"sac\"");
-  EXPECT_EQ(error_of([] { load("algo:\n  step_size: 1\n  hidden: [32, x]\n"); }),
+  EXPECT_EQ(input_error_of([] { load("algo:\n  step_size: 1\n  hidden: [32, x]\n"); }),
             "i210e.yaml:3: algo.hidden[1]: expected an integer >= 1, got \"x\"");
-  EXPECT_EQ(error_of([] { load("algo:\n  step_size: 1\n  hidden: 32\n"); }),
+  EXPECT_EQ(input_error_of([] { load("algo:\n  step_size: 1\n  hidden: 32\n"); }),
             "i210e.yaml:3: algo.hidden: expected a list of integers, got \"32\"");
 }
 
 TEST(Config, SyntaxErrorNamesLine) {
-  const std::string e = error_of([] { load("algo:\n  step_size: [1\n"); });
+  const std::string e = input_error_of([] { load("algo:\n  step_size: [1\n"); });
   EXPECT_NE(e.find("i210e.yaml:"), std::string::npos) << e;
   EXPECT_NE(e.find("YAML syntax error"), std::string::npos) << e;
 }
@@ -98,11 +93,11 @@ TEST(Config, OverridesApplyAndAreNamedInErrors) {
   auto a = load("algo:\n  step_size: 1\n", {"algo.iterations=7", "algo.hidden=[8]"});
   EXPECT_EQ(a.iterations, 7);
   EXPECT_EQ(a.hidden, (std::vector<int>{8}));
-  EXPECT_EQ(error_of([] { load("algo:\n  step_size: 1\n", {"algo.iterations=many"}); }),
+  EXPECT_EQ(input_error_of([] { load("algo:\n  step_size: 1\n", {"algo.iterations=many"}); }),
             "i210e.yaml (--set): algo.iterations: expected an integer >= 1, got \"many\"");
-  EXPECT_EQ(error_of([] { load("algo:\n  step_size: 1\n", {"algo.itrs=3"}); }),
+  EXPECT_EQ(input_error_of([] { load("algo:\n  step_size: 1\n", {"algo.itrs=3"}); }),
             "i210e.yaml (--set): algo.itrs: unknown key");
-  EXPECT_EQ(error_of([] { load("algo:\n  step_size: 1\n", {"noequals"}); }),
+  EXPECT_EQ(input_error_of([] { load("algo:\n  step_size: 1\n", {"noequals"}); }),
             "i210e.yaml (--set): expected key=value, got \"noequals\"");
 }
 
@@ -120,6 +115,6 @@ TEST(Config, ResolvedHoldsEveryDefaultAndReloads) {
 }
 
 TEST(Config, MissingFile) {
-  EXPECT_EQ(error_of([] { Config::load_file("/nonexistent/exp.yaml"); }),
+  EXPECT_EQ(input_error_of([] { Config::load_file("/nonexistent/exp.yaml"); }),
             "/nonexistent/exp.yaml: cannot open file");
 }

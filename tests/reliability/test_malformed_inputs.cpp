@@ -6,6 +6,8 @@
 // (or none) fails the row.
 #include <gtest/gtest.h>
 
+#include "tests/support/test_support.hpp"
+
 #include <unistd.h>
 
 #include <filesystem>
@@ -30,17 +32,10 @@ using namespace lwrl;
 
 namespace {
 
+// A per-process scratch folder, removed when the test program ends.
 fs::path scratch() {
-  static const struct Dir {
-    fs::path p = fs::temp_directory_path() /
-                 ("lwrl_test_malformed_" + std::to_string(static_cast<long>(::getpid())));
-    Dir() { fs::create_directories(p); }
-    ~Dir() {
-      std::error_code ec;
-      fs::remove_all(p, ec);
-    }
-  } dir;
-  return dir.p;
+  static const lwrl::testing::ScratchDir dir("test_malformed");
+  return dir.path;
 }
 
 using Loader = std::function<void(const std::string& path)>;

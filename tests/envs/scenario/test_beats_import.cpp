@@ -3,6 +3,8 @@
 // YAML form of an import loads back identical, and malformed files give their own message.
 #include <gtest/gtest.h>
 
+#include "tests/support/test_support.hpp"
+
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -43,25 +45,10 @@ BeatsImportOptions per_link() {
 
 // A per-process scratch folder, removed when the test program ends.
 fs::path temp_dir() {
-  static const struct Dir {
-    fs::path p = fs::temp_directory_path() / ("lwrl_test_beats_import_" + std::to_string(::getpid()));
-    Dir() { fs::create_directories(p); }
-    ~Dir() {
-      std::error_code ec;
-      fs::remove_all(p, ec);
-    }
-  } dir;
-  return dir.p;
+  static const lwrl::testing::ScratchDir dir("test_beats_import");
+  return dir.path;
 }
 
-std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "(no error)";
-}
 
 // A small SI corridor: links "id type begin end length_m" and extra XML after the network.
 std::string corridor_xml(const std::vector<std::string>& links, const std::string& extra = "",
@@ -83,7 +70,7 @@ std::string corridor_xml(const std::vector<std::string>& links, const std::strin
 std::string import_error(const std::string& xml) {
   const std::string p = (temp_dir() / "bad.xml").string();
   std::ofstream(p) << xml;
-  return error_of([&] { import_beats(p); });
+  return lwrl::testing::input_error_of([&] { import_beats(p); });
 }
 
 const std::vector<std::string> kLine = {"1 Freeway 1 2 400", "2 Freeway 2 3 400",
@@ -288,7 +275,7 @@ TEST(BeatsImport, MalformedFilesGiveClearErrors) {
   auto has = [](const std::string& e, const std::string& what) {
     EXPECT_NE(e.find(what), std::string::npos) << "got: " << e << "\nwanted: " << what;
   };
-  has(error_of([] { import_beats("/nonexistent/x.xml"); }), "/nonexistent/x.xml: cannot open file");
+  has(lwrl::testing::input_error_of([] { import_beats("/nonexistent/x.xml"); }), "/nonexistent/x.xml: cannot open file");
   has(import_error("<?xml version=\"1.0\"?>\n<scenario>\n<settings>\n</scenario>\n"),
       "bad.xml:4: malformed XML: ");
   has(import_error("<?xml version=\"1.0\"?>\n<network/>\n"),

@@ -2,6 +2,8 @@
 // scenario loads back identical, and each kind of bad input names file:line, key and the reason.
 #include <gtest/gtest.h>
 
+#include "tests/support/test_support.hpp"
+
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -18,15 +20,8 @@ namespace {
 
 // A per-process scratch folder, removed when the test program ends.
 fs::path temp_dir() {
-  static const struct Dir {
-    fs::path p = fs::temp_directory_path() / ("lwrl_test_scenario_yaml_" + std::to_string(::getpid()));
-    Dir() { fs::create_directories(p); }
-    ~Dir() {
-      std::error_code ec;
-      fs::remove_all(p, ec);
-    }
-  } dir;
-  return dir.p;
+  static const lwrl::testing::ScratchDir dir("test_scenario_yaml");
+  return dir.path;
 }
 
 std::string write_file(const std::string& name, const std::string& text) {
@@ -35,14 +30,6 @@ std::string write_file(const std::string& name, const std::string& text) {
   return p.string();
 }
 
-std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "(no error)";
-}
 
 const char* kBase =
     "name: demo\n"
@@ -67,7 +54,7 @@ const char* kRamps =
 
 std::string load_error(const std::string& text) {
   const std::string path = write_file("bad.yaml", text);
-  return error_of([&] { load_scenario_yaml(path); });
+  return lwrl::testing::input_error_of([&] { load_scenario_yaml(path); });
 }
 
 }  // namespace
@@ -325,7 +312,7 @@ TEST(ScenarioYaml, StructuralErrors) {
             std::string::npos)
       << negcsv;
   EXPECT_NE(load_error("cells: [\n").find("bad.yaml:"), std::string::npos);
-  EXPECT_NE(error_of([] { load_scenario_yaml("/nonexistent/x.yaml"); })
+  EXPECT_NE(lwrl::testing::input_error_of([] { load_scenario_yaml("/nonexistent/x.yaml"); })
                 .find("/nonexistent/x.yaml: cannot open file"),
             std::string::npos);
 }

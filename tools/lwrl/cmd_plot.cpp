@@ -34,11 +34,15 @@ void add_plot(CLI::App& app, Action& run) {
   auto* c = app.add_subcommand(
       "plot", "Figures of a run: learning curve, time-space diagrams, speed/vehicles/VHT over the "
               "day, comparison bars (tools/plot.py; `lwrl plot -- --help` for its options)");
-  c->add_option("args", a->args, "RUN_DIR [--out DIR], or: compare DIR... --labels L... --out DIR")
-      ->required();
-  c->allow_extras();
+  // Everything after `plot` goes to plot.py as it is:
+  //   RUN_DIR [--out DIR] [--start-hour 12] ...   or   compare DIR... --labels L... --out DIR
+  c->prefix_command();
+  c->footer("Arguments: RUN_DIR [--out DIR], or: compare RUN_DIR... --labels L... --out DIR "
+            "(`lwrl plot --help` shows plot.py's own help)");
+  c->set_help_flag();
   c->callback([a, c, &run] {
-    for (const auto& e : c->remaining()) a->args.push_back(e);
+    a->args = c->remaining();
+    if (a->args.empty()) a->args.push_back("--help");
     run = [a] { return plot(*a); };
   });
 }

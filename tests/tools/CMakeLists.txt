@@ -2,3 +2,7 @@
 add_test(NAME test_plot COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_plot.py)
 set_tests_properties(test_plot PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120
                      ENVIRONMENT "LWRL_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+
+lwrl_test(test_cli SOURCES test_cli.cpp LIBS lwrl_scenario lwrl_core)
+target_compile_definitions(test_cli PRIVATE LWRL_BINARY="$<TARGET_FILE:lwrl>")
+add_dependencies(test_cli lwrl)

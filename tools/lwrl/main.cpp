@@ -38,6 +38,19 @@ int main(int argc, char** argv) {
   cli::add_import(app, run);
   cli::add_plot(app, run);
   cli::add_bench(app, run);
+  if (argc > 1 && argv[1][0] != '-') {
+    bool known = false;
+    std::string names;
+    for (const auto* sub : app.get_subcommands({})) {
+      known = known || sub->get_name() == argv[1];
+      names += (names.empty() ? "" : ", ") + sub->get_name();
+    }
+    if (!known) {
+      std::cerr << "lwrl: error: unknown command \"" << argv[1] << "\" (expected one of " << names
+                << "; see lwrl --help)\n";
+      return 2;
+    }
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -1,0 +1,139 @@
+// The lwrl command as a user runs it: bad input gives exit 2 and a message naming the file and
+// key; a training run killed with SIGKILL at any moment resumes and finishes with a contiguous
+// progress.csv; eval and import write what they say.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <thread>
+
+#include "core/checkpoint.hpp"
+#include "core/csv.hpp"
+#include "envs/scenario/yaml_io.hpp"
+#include "tests/support/test_support.hpp"
+
+using namespace lwrl;
+namespace fs = std::filesystem;
+
+namespace {
+struct Result {
+  int code;
+  std::string output;  // stdout and stderr
+};
+
+Result lwrl_cmd(const std::string& args) {
+  const std::string cmd = std::string(LWRL_BINARY) + " " + args + " 2>&1";
+  Result r{-1, ""};
+  FILE* p = ::popen(cmd.c_str(), "r");
+  if (!p) return r;
+  char buf[4096];
+  while (std::fgets(buf, sizeof buf, p)) r.output += buf;
+  const int status = ::pclose(p);
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+std::string source(const std::string& rel) { return std::string(LWRL_SOURCE_DIR) + "/" + rel; }
+const std::string kPendulum = source("experiments/pendulum/trpo.yaml");
+}  // namespace
+
+TEST(Cli, BadInputExitsWithTwoAndAClearMessage) {
+  struct Case {
+    std::string args, expected;
+  };
+  const std::vector<Case> cases = {
+      {"", "A subcommand is required"},
+      {"frobnicate", "frobnicate"},
+      {"train /nonexistent/exp.yaml", "/nonexistent/exp.yaml"},
+      {"train " + kPendulum + " --set algo.step_size=abc",
+       "trpo.yaml (--set): algo.step_size: expected a positive number, got \"abc\""},
+      {"train " + kPendulum + " --set algo.stepsize=1", "algo.stepsize: unknown key"},
+      {"train " + kPendulum + " --set noequals", "expected key=value"},
+      {"train " + kPendulum + " --seed -3", "--seed"},
+      {"eval --controller alinea", "--env EXP.yaml is required"},
+      {"eval --controller alinea --env " + kPendulum, "ALINEA"},
+      {"eval --policy " + kPendulum + " --env " + kPendulum, "not a TorchScript"},
+      {"import /nonexistent.xml -o /tmp/x.yaml", "/nonexistent.xml"},
+  };
+  for (const auto& c : cases) {
+    SCOPED_TRACE("lwrl " + c.args);
+    const Result r = lwrl_cmd(c.args);
+    EXPECT_EQ(r.code, 2) << r.output;
+    EXPECT_NE(r.output.find(c.expected), std::string::npos) << r.output;
+    EXPECT_EQ(r.output.find("terminate called"), std::string::npos) << r.output;
+  }
+}
+
+TEST(Cli, HelpListsTheCommands) {
+  const Result r = lwrl_cmd("--help");
+  EXPECT_EQ(r.code, 0);
+  for (const char* c : {"train", "eval", "compare", "export", "import", "plot", "bench"})
+    EXPECT_NE(r.output.find(c), std::string::npos) << c;
+}
+
+TEST(Cli, KillNineAtAnyMomentThenResumeFinishes) {
+  const lwrl::testing::ScratchDir dir("cli_kill");
+  const std::string out = dir.file("run");
+  const std::string sets =
+      " --set train.iterations=30 --set train.batch_size=200 --set train.num_envs=1"
+      " --set train.eval_every=0 --no-eval --out " + out;
+  // Kill after a few checkpoints, in the middle of whatever the run is doing.
+  const pid_t pid = ::fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    ::execl("/bin/sh", "sh", "-c",
+            (std::string("exec ") + LWRL_BINARY + " --log-level warn train " + kPendulum + sets +
+             " >/dev/null 2>&1").c_str(),
+            static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  const auto start = std::chrono::steady_clock::now();
+  while (std::chrono::steady_clock::now() - start < std::chrono::seconds(60)) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    if (fs::exists(out + "/progress.csv") && read_csv(out + "/progress.csv").rows.size() >= 4) break;
+  }
+  std::this_thread::sleep_for(std::chrono::milliseconds(37));
+  ::kill(pid, SIGKILL);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFSIGNALED(status)) << "the run ended before it was killed";
+  EXPECT_NO_THROW(Checkpoint::load(out + "/checkpoint.pt"));  // never half-written
+
+  const Result r = lwrl_cmd("--log-level warn train " + kPendulum + sets + " --resume");
+  ASSERT_EQ(r.code, 0) << r.output;
+  std::vector<double> expected(30);
+  for (int i = 0; i < 30; ++i) expected[i] = i;
+  EXPECT_EQ(read_csv(out + "/progress.csv").column_values("Iteration"), expected);
+  EXPECT_TRUE(fs::exists(out + "/policy.pt"));
+}
+
+TEST(Cli, EvalOfAlineaWritesItsTraceAndTimeSpaceDiagram) {
+  const lwrl::testing::ScratchDir dir("cli_eval");
+  const Result r = lwrl_cmd("eval --controller alinea --env " +
+                            source("experiments/i210e/mwr.yaml") + " --episodes 2 --out " +
+                            dir.path.string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("ALINEA"), std::string::npos) << r.output;
+  const CsvTable trace = read_csv(dir.file("alinea_trace.csv"));
+  EXPECT_EQ(trace.rows.size(), 450u);  // 4 h of 32 s decisions
+  const CsvTable ts = read_csv(dir.file("alinea_timespace.csv"));
+  EXPECT_EQ(ts.header.size(), 168u);   // time + 167 cells
+}
+
+TEST(Cli, ImportWritesAScenarioThatLoads) {
+  const char* env = std::getenv("LWRL_BEATS_DIR");
+  const fs::path beats = env ? fs::path(env) : fs::path(LWRL_SOURCE_DIR) / "../shared/data/beats";
+  if (!fs::exists(beats / "210E_generated.xml"))
+    GTEST_SKIP() << "the shared BeATS files are absent (set LWRL_BEATS_DIR)";
+  const lwrl::testing::ScratchDir dir("cli_import");
+  const Result r =
+      lwrl_cmd("import " + (beats / "210E_generated.xml").string() + " -o " + dir.file("i210.yaml"));
+  ASSERT_EQ(r.code, 0) << r.output;
+  const Scenario s = load_scenario_yaml(dir.file("i210.yaml"));
+  EXPECT_EQ(s.cells.size(), 167u);
+  EXPECT_EQ(s.on_ramps.size(), 29u);
+}

@@ -496,6 +496,8 @@ def run_plot(opts):
     errors = []
     progress_path = os.path.join(run_dir, "progress.csv")
     eval_path = os.path.join(run_dir, "eval.csv")
+    if not os.path.exists(eval_path):  # `lwrl compare` writes the same table as compare.csv
+        eval_path = os.path.join(run_dir, "compare.csv")
     traces = labelled_files(run_dir, "_trace.csv")
     spaces = labelled_files(run_dir, "_timespace.csv")
     target_path = spaces.pop("target", None)

@@ -16,6 +16,7 @@ TrainConfig TrainConfig::read(const Config& c) {
   t.torch_threads = c.get("torch_threads", t.torch_threads, at_least(1));
   t.checkpoint_every = c.get("checkpoint_every", t.checkpoint_every, at_least(1));
   t.eval_every = c.get("eval_every", t.eval_every, at_least(0));
+  t.log_timings = c.get("log_timings", t.log_timings);
   return t;
 }
 

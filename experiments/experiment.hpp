@@ -23,6 +23,7 @@ struct TrainConfig {
   int torch_threads = 1;    // intra-op threads of LibTorch (1: parallelise over envs instead)
   int checkpoint_every = 1; // iterations between checkpoints
   int eval_every = 5;       // iterations between deterministic evaluation episodes (0: never)
+  bool log_timings = true;  // false: wall-clock columns left empty, progress.csv byte-identical
   static TrainConfig read(const Config& c);
 };
 

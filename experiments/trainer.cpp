@@ -145,6 +145,9 @@ ProgressRow Trainer::iterate() {
   row["SampleTime"] = sample_time;
   row["UpdateTime"] = update_time;
   row["StepsPerSecond"] = batch.env_steps() / sample_time;
+  if (!exp_.train.log_timings)
+    for (const char* k : {"ItrTime", "Time", "SampleTime", "UpdateTime", "StepsPerSecond"})
+      row.erase(k);
   row["Entropy"] = entropy;
   row["ExplainedVariance"] = adv.explained_variance;
   {

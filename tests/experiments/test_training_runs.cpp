@@ -159,13 +159,21 @@ TEST(NanGuard, StopsTheRunAndKeepsTheLastGoodCheckpoint) {
 
 TEST(Determinism, SameConfigAndSeedGiveByteIdenticalProgress) {
   torch::set_num_threads(1);
-  const Experiment exp = Experiment::load(source("experiments/bay_bridge/ppo_clip.yaml"), kSmall);
-  std::vector<std::vector<std::vector<double>>> runs;
-  for (int k = 0; k < 2; ++k) {
-    const RunDir run = make_run_dir(fresh_dir("det" + std::to_string(k)), exp.name, 0);
-    Trainer(exp, run, false).run();
-    runs.push_back(deterministic_columns(run.progress()));
-    fs::remove_all(run.path);
+  for (const char* file : {"experiments/bay_bridge/ppo_clip.yaml", "experiments/i210e/mwr.yaml"}) {
+    SCOPED_TRACE(file);
+    std::vector<std::string> sets = kSmall;
+    sets.push_back("train.log_timings=false");  // the wall-clock columns are left empty
+    sets.push_back("train.eval_every=1");
+    if (std::string(file).find("i210e") != std::string::npos) sets.push_back("train.batch_size=450");
+    const Experiment exp = Experiment::load(source(file), sets);
+    std::vector<std::string> progress;
+    for (int k = 0; k < 2; ++k) {
+      const RunDir run = make_run_dir(fresh_dir("det" + std::to_string(k)), exp.name, 0);
+      Trainer(exp, run, false).run();
+      progress.push_back(read_file(run.progress()));
+      fs::remove_all(run.path);
+    }
+    EXPECT_EQ(progress[0].size(), progress[1].size());
+    EXPECT_TRUE(progress[0] == progress[1]) << "progress.csv differs between two identical runs";
   }
-  EXPECT_EQ(runs[0], runs[1]);
 }

@@ -55,19 +55,14 @@ BayBridgeConfig BayBridgeConfig::read(const Config& env) {
   c.reward_scale = env.get<double>("reward_scale", c.reward_scale, positive());
   c.accidents = lwr::AccidentConfig::read(env.optional_section("accidents"), c.accidents);
   c.time_space_csv = env.get<std::string>("time_space_csv", c.time_space_csv);
-  lwr::check_cfl(env, "substeps", c.decision_dt_s / c.substeps, c.length_mi / c.cells,
-                 c.road.max_wave_speed_mph());
   return c;
 }
 
 BayBridge::BayBridge(const BayBridgeConfig& cfg)
     : cfg_(cfg),
-      godunov_(cfg.road.shape, cfg.cells, cfg.length_mi / cfg.cells,
-               cfg.decision_dt_s / cfg.substeps / 3600.0, cfg.road.exponent),
+      godunov_(lwr::make_domain_solver(cfg)),
       accidents_(cfg.accidents),
       recorder_(cfg.time_space_csv) {
-  godunov_.set_uniform(cfg_.road.nominal());
-  lwr::check_cfl(godunov_.dt(), godunov_.dx(), cfg_.road.max_wave_speed_mph(), "h, mi, mph");
   rho_c_ = cfg_.road.nominal().critical_density();
   spec_.name = "bay_bridge";
   const int64_t obs_n = 1 + (cfg_.observe_densities ? cfg_.cells : 0);

@@ -3,6 +3,8 @@
 // CFL check of the configuration, and a feed-forward control that tracks z(t) (well-posedness).
 #include <gtest/gtest.h>
 
+#include "tests/support/test_support.hpp"
+
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -22,12 +24,7 @@ BayBridgeConfig from_yaml(const std::string& text) {
   return b;
 }
 std::string error_of(const std::string& text) {
-  try {
-    from_yaml(text);
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "(no error)";
+  return lwrl::testing::input_error_of([&] { from_yaml(text); });
 }
 }  // namespace
 

@@ -3,6 +3,8 @@
 // a hand computation, conservation and bounds, clipping and NaN, determinism.
 #include <gtest/gtest.h>
 
+#include "tests/support/test_support.hpp"
+
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -21,12 +23,7 @@ PainterConfig from_yaml(const std::string& text) {
   return p;
 }
 std::string error_of(const std::string& text) {
-  try {
-    from_yaml(text);
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "(no error)";
+  return lwrl::testing::input_error_of([&] { from_yaml(text); });
 }
 std::string write(const std::string& name, const std::string& content) {
   const std::string path = ::testing::TempDir() + name;

@@ -75,15 +75,11 @@ TEST(Cli, HelpListsTheCommands) {
     EXPECT_NE(r.output.find(c), std::string::npos) << c;
 }
 
-TEST(Cli, KillNineAtAnyMomentThenResumeFinishes) {
-  const lwrl::testing::ScratchDir dir("cli_kill");
-  const std::string out = dir.file("run");
-  const std::string sets =
-      " --set train.iterations=30 --set train.batch_size=200 --set train.num_envs=1"
-      " --set train.eval_every=0 --no-eval --out " + out;
-  // Kill after a few checkpoints, in the middle of whatever the run is doing.
+namespace {
+// Starts a pendulum training in the background; returns its pid once 4 rows are written.
+pid_t start_training(const std::string& sets, const std::string& out) {
   const pid_t pid = ::fork();
-  ASSERT_GE(pid, 0);
+  if (pid < 0) return pid;
   if (pid == 0) {
     ::execl("/bin/sh", "sh", "-c",
             (std::string("exec ") + LWRL_BINARY + " --log-level warn train " + kPendulum + sets +
@@ -94,8 +90,44 @@ TEST(Cli, KillNineAtAnyMomentThenResumeFinishes) {
   const auto start = std::chrono::steady_clock::now();
   while (std::chrono::steady_clock::now() - start < std::chrono::seconds(60)) {
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
-    if (fs::exists(out + "/progress.csv") && read_csv(out + "/progress.csv").rows.size() >= 4) break;
+    std::size_t rows = 0;
+    try {
+      if (fs::exists(out + "/progress.csv")) rows = read_csv(out + "/progress.csv").rows.size();
+    } catch (const InputError&) {  // a row being written
+    }
+    if (rows >= 4) break;
   }
+  return pid;
+}
+
+const std::string kShortRun =
+    " --set train.iterations=30 --set train.batch_size=200 --set train.num_envs=1"
+    " --set train.eval_every=0 --no-eval --out ";
+}  // namespace
+
+TEST(Cli, CtrlCWritesACheckpointAndExitsCleanly) {
+  const lwrl::testing::ScratchDir dir("cli_sigint");
+  const std::string out = dir.file("run");
+  const pid_t pid = start_training(kShortRun + out, out);
+  ASSERT_GT(pid, 0);
+  ::kill(pid, SIGINT);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status)) << "SIGINT did not end the run cleanly";
+  EXPECT_EQ(WEXITSTATUS(status), 130);
+  const Checkpoint c = Checkpoint::load(out + "/checkpoint.pt");
+  const std::size_t rows = read_csv(out + "/progress.csv").rows.size();
+  EXPECT_NE(c.at("meta").find("iteration: " + std::to_string(rows)), std::string::npos)
+      << "the checkpoint is not that of the last row";
+}
+
+TEST(Cli, KillNineAtAnyMomentThenResumeFinishes) {
+  const lwrl::testing::ScratchDir dir("cli_kill");
+  const std::string out = dir.file("run");
+  const std::string sets = kShortRun + out;
+  // Kill after a few checkpoints, in the middle of whatever the run is doing.
+  const pid_t pid = start_training(sets, out);
+  ASSERT_GT(pid, 0);
   std::this_thread::sleep_for(std::chrono::milliseconds(37));
   ::kill(pid, SIGKILL);
   int status = 0;

@@ -92,6 +92,18 @@ std::vector<ComparisonRow> compare(const std::vector<Evaluation>& evals) {
     if (lower(r.label) == "alinea") alinea = &r;
   }
   if (norm && norm->traffic) {
+    // Paired over the evaluation days (every approach sees the same seeds): the 95 % interval of
+    // the per-day VHT change against NoRM, much tighter than the intervals of the levels.
+    const std::size_t ni = static_cast<std::size_t>(norm - rows.data());
+    for (std::size_t k = 0; k < rows.size(); ++k) {
+      const auto& a = evals[k].episodes;
+      const auto& b = evals[ni].episodes;
+      if (a.size() != b.size()) continue;
+      std::vector<double> change;
+      for (std::size_t d = 0; d < a.size(); ++d)
+        change.push_back(100.0 * (a[d].metrics.vht() - b[d].metrics.vht()) / b[d].metrics.vht());
+      rows[k].vht_change_paired = interval95(change);
+    }
     for (auto& r : rows) {
       r.vht_change_pct = 100.0 * (r.vht.mean - norm->vht.mean) / norm->vht.mean;
       r.vmt_change_pct = 100.0 * (r.vmt.mean - norm->vmt.mean) / norm->vmt.mean;
@@ -109,15 +121,16 @@ std::string format_table(const std::vector<ComparisonRow>& rows) {
   char line[512];
   const bool traffic = !rows.empty() && rows.front().traffic;
   if (traffic) {
-    std::snprintf(line, sizeof line, "%-14s %20s %22s %16s %18s %9s %9s %8s %20s\n",
+    std::snprintf(line, sizeof line, "%-14s %20s %22s %16s %18s %9s %16s %9s %8s %20s\n",
                   "approach", "veh.hr (lower)", "veh.mi (higher)", "speed mph", "delay veh.hr",
-                  "dVHT%", "dVMT%", "ALINEA%", "return");
+                  "dVHT%", "paired dVHT%", "dVMT%", "ALINEA%", "return");
     os << line;
     for (const auto& r : rows) {
-      std::snprintf(line, sizeof line, "%-14s %20s %22s %16s %18s %9s %9s %8s %20s\n",
+      std::snprintf(line, sizeof line, "%-14s %20s %22s %16s %18s %9s %16s %9s %8s %20s\n",
                     r.label.c_str(), fmt_interval(r.vht, 0).c_str(),
                     fmt_interval(r.vmt, 0).c_str(), fmt_interval(r.speed, 2).c_str(),
                     fmt_interval(r.delay, 0).c_str(), fmt(r.vht_change_pct, 2).c_str(),
+                    fmt_interval(r.vht_change_paired, 2).c_str(),
                     fmt(r.vmt_change_pct, 2).c_str(),
                     fmt(100.0 * r.share_of_alinea_vht, 0).c_str(), fmt_interval(r.ret, 2).c_str());
       os << line;
@@ -137,12 +150,14 @@ std::string format_table(const std::vector<ComparisonRow>& rows) {
 std::string format_markdown(const std::vector<ComparisonRow>& rows) {
   std::ostringstream os;
   os << "| approach | veh.hr (lower better) | veh.mi (higher better) | speed (mph) | delay "
-        "(veh.hr) | dVHT vs NoRM | dVMT vs NoRM | share of ALINEA's VHT gain | return |\n"
-     << "|---|---|---|---|---|---|---|---|---|\n";
+        "(veh.hr) | dVHT vs NoRM | paired dVHT per day | dVMT vs NoRM | share of ALINEA's VHT "
+        "gain | return |\n"
+     << "|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& r : rows) {
     os << "| " << r.label << " | " << fmt_interval(r.vht, 0) << " | "
        << fmt_interval(r.vmt, 0) << " | " << fmt_interval(r.speed, 2) << " | "
        << fmt_interval(r.delay, 0) << " | " << fmt(r.vht_change_pct, 2) << " % | "
+       << fmt_interval(r.vht_change_paired, 2) << " % | "
        << fmt(r.vmt_change_pct, 2) << " % | " << fmt(100.0 * r.share_of_alinea_vht, 0)
        << " % | " << fmt_interval(r.ret, 2) << " |\n";
   }
@@ -152,13 +167,15 @@ std::string format_markdown(const std::vector<ComparisonRow>& rows) {
 void write_comparison_csv(const std::vector<ComparisonRow>& rows, const std::string& path) {
   std::string out =
       "approach,return_mean,return_ci95,vht_mean,vht_ci95,vmt_mean,vmt_ci95,speed_mean,"
-      "speed_ci95,delay_mean,delay_ci95,vht_change_pct,vmt_change_pct,share_of_alinea_vht,"
+      "speed_ci95,delay_mean,delay_ci95,vht_change_pct,vht_change_paired_mean,"
+      "vht_change_paired_ci95,vmt_change_pct,share_of_alinea_vht,"
       "share_of_alinea_vmt\n";
   for (const auto& r : rows) {
     out += r.label;
     for (double v : {r.ret.mean, r.ret.half_width, r.vht.mean, r.vht.half_width, r.vmt.mean,
                      r.vmt.half_width, r.speed.mean, r.speed.half_width, r.delay.mean,
-                     r.delay.half_width, r.vht_change_pct, r.vmt_change_pct,
+                     r.delay.half_width, r.vht_change_pct, r.vht_change_paired.mean,
+                     r.vht_change_paired.half_width, r.vmt_change_pct,
                      r.share_of_alinea_vht, r.share_of_alinea_vmt})
       out += "," + format_number(v);
     out += "\n";

@@ -31,6 +31,7 @@ struct ComparisonRow {
   Interval ret, vht{NAN, NAN}, vmt{NAN, NAN}, speed{NAN, NAN}, delay{NAN, NAN};
   bool traffic = false;
   double vht_change_pct = NAN, vmt_change_pct = NAN;  // against NoRM
+  Interval vht_change_paired{NAN, NAN};  // % per evaluation day against NoRM, paired
   double share_of_alinea_vht = NAN, share_of_alinea_vmt = NAN;  // (NoRM - x) / (NoRM - ALINEA)
 };
 

@@ -30,8 +30,8 @@ Batch Sampler::collect(GaussianPolicy& policy, at::Generator& gen, uint64_t epis
   auto* rewards = b.rewards.data_ptr<float>();
   auto* steps = b.steps.data_ptr<float>();
   for (int t = 0; t < T; ++t) {
-    const torch::Tensor obs = obs_tensor(venv_).clone();
-    b.obs.narrow(0, static_cast<int64_t>(t) * N, N).copy_(obs);
+    const torch::Tensor obs = b.obs.narrow(0, static_cast<int64_t>(t) * N, N);
+    obs.copy_(obs_tensor(venv_));  // the batch row is the policy's input: one copy
     const GaussianDist d = policy->dist(obs);
     const torch::Tensor a = policy->sample(d, gen);
     b.actions.narrow(0, static_cast<int64_t>(t) * N, N).copy_(a);

@@ -95,19 +95,13 @@ ProgressRow Trainer::iterate() {
   check_finite(adv.advantages, "an advantage");
   data.advantages = adv.advantages;
   const double entropy = GaussianPolicyImpl::entropy(data.old_dist).mean().item<double>();
-  const std::string before = policy_to_bytes(policy_);
+  // A non-finite update stops the run before anything is written: the checkpoint on disk is
+  // the last good one.
   UpdateStats stats = algo_->update(policy_, data);
-  for (const auto& p : policy_->trainable_parameters()) {
-    if (!torch::isfinite(p).all().item<bool>()) {
-      policy_from_bytes(policy_, before, "the last good parameters");
-      check_finite(p, "a policy parameter after the " + exp_.algo.name + " update");
-    }
-  }
+  for (const auto& p : policy_->trainable_parameters())
+    check_finite(p, "a policy parameter after the " + exp_.algo.name + " update");
   for (const auto& [k, v] : stats)
-    if (!std::isfinite(v))
-      throw TrainingDiverged("iteration " + std::to_string(next_iteration_) + ": " + k +
-                             " is not finite; training stopped, the last good checkpoint is " +
-                             run_.checkpoint());
+    check_finite(torch::tensor(v), k);
   const double update_time = seconds_since(t1);
 
   env_steps_ += batch.env_steps();

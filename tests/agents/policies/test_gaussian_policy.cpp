@@ -3,6 +3,8 @@
 // normalisation, MWR regulariser, and the byte round trip (a foreign blob is an InputError).
 #include <gtest/gtest.h>
 
+#include "tests/agents/policies/policy_specs.hpp"
+
 #include <cmath>
 
 #include "agents/policies/gaussian_policy.hpp"
@@ -20,14 +22,7 @@ EnvSpec mlp_spec() {
   s.action.high[2] = std::numeric_limits<float>::infinity();
   return s;
 }
-EnvSpec conv_spec() {
-  EnvSpec s;
-  s.name = "corridor";
-  s.observation = Box::unbounded({20, 3});
-  s.action = Box::uniform({4}, 100.f, 900.f);
-  s.controlled_cells = {2, 7, 11, 17};
-  return s;
-}
+EnvSpec conv_spec() { return lwrl::testing::corridor_spec(); }
 GaussianDist random_dist(int b, int a, double scale = 1.0) {
   return {torch::randn({b, a}) * scale, torch::randn({b, a}) * 0.5};
 }

@@ -4,6 +4,8 @@
 // check_exported_policy.py compares in Python (LWRL_EXPORT_DIR).
 #include <gtest/gtest.h>
 
+#include "tests/agents/policies/policy_specs.hpp"
+
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -15,14 +17,7 @@ using namespace lwrl;
 namespace fs = std::filesystem;
 
 namespace {
-EnvSpec conv_spec() {
-  EnvSpec s;
-  s.name = "corridor";
-  s.observation = Box::unbounded({20, 3});
-  s.action = Box::uniform({4}, 100.f, 900.f);
-  s.controlled_cells = {2, 7, 11, 17};
-  return s;
-}
+EnvSpec conv_spec() { return lwrl::testing::corridor_spec(); }
 EnvSpec mlp_spec() {
   EnvSpec s;
   s.name = "toy";

@@ -13,7 +13,7 @@ span<const float> floats(const torch::Tensor& t) {
 }  // namespace
 
 Advantages compute_advantages(GaussianPolicy& policy, Baseline& baseline, const Batch& b,
-                              const AlgoConfig& cfg) {
+                              const AlgoConfig& cfg, const Shard& shard) {
   std::optional<torch::NoGradGuard> no_grad(std::in_place);
   const torch::Tensor obs_n = policy->normalize(b.obs);
   const torch::Tensor values = baseline.predict(obs_n, b.steps).contiguous();
@@ -39,13 +39,12 @@ Advantages compute_advantages(GaussianPolicy& policy, Baseline& baseline, const 
               {adv.data_ptr<float>(), static_cast<std::size_t>(adv.numel())},
               {ret.data_ptr<float>(), static_cast<std::size_t>(ret.numel())});
   Advantages out;
-  const double var_ret = ret.var().item<double>();
-  out.explained_variance =
-      var_ret > 0 ? 1.0 - (ret - values).var().item<double>() / var_ret : 0.0;
+  const double var_ret = shard.variance(ret);
+  out.explained_variance = var_ret > 0 ? 1.0 - shard.variance(ret - values) / var_ret : 0.0;
   out.returns = ret;
-  out.advantages = cfg.center_advantages ? (adv - adv.mean()) / (adv.std() + 1e-8) : adv;
+  out.advantages = cfg.center_advantages ? shard.standardize(adv, shard.global_rows) : adv;
   no_grad.reset();  // fitting a value network needs gradients
-  baseline.fit(obs_n, b.steps, ret);
+  baseline.fit(obs_n, b.steps, ret, shard);
   return out;
 }
 

@@ -1,6 +1,7 @@
 #pragma once
 // Advantages of a batch: baseline values, GAE (core/advantage.hpp), optional centring; then the
 // baseline is refitted on the lambda-returns, after the advantages were computed (as rllab).
+// Distributed: GAE runs on each rank's own episodes; statistics and the fit span all ranks.
 #include <torch/torch.h>
 
 #include "agents/policies/baseline.hpp"
@@ -17,6 +18,6 @@ struct Advantages {
 };
 
 Advantages compute_advantages(GaussianPolicy& policy, Baseline& baseline, const Batch& batch,
-                              const AlgoConfig& cfg);
+                              const AlgoConfig& cfg, const Shard& shard = {});
 
 }  // namespace lwrl

@@ -14,13 +14,14 @@ torch::Tensor surrogate_loss(GaussianPolicy& policy, const GaussianDist& dist,
                              const UpdateData& data, double entropy_coef) {
   const torch::Tensor ratio =
       torch::exp(GaussianPolicyImpl::log_prob(dist, data.actions) - data.old_log_probs);
-  torch::Tensor loss = -(ratio * data.advantages).mean() + policy->regularizer();
-  if (entropy_coef > 0) loss = loss - entropy_coef * GaussianPolicyImpl::entropy(dist).mean();
+  const Shard& s = data.shard;
+  torch::Tensor loss = -s.mean(ratio * data.advantages) + s.once(policy->regularizer());
+  if (entropy_coef > 0) loss = loss - entropy_coef * s.mean(GaussianPolicyImpl::entropy(dist));
   return loss;
 }
 
-torch::Tensor mean_kl(const GaussianDist& old_dist, const GaussianDist& dist) {
-  return GaussianPolicyImpl::kl(old_dist, dist).mean();
+torch::Tensor mean_kl(const GaussianDist& old_dist, const GaussianDist& dist, const Shard& shard) {
+  return shard.mean(GaussianPolicyImpl::kl(old_dist, dist));
 }
 
 std::unique_ptr<Algorithm> make_algorithm(const AlgoConfig& cfg, GaussianPolicy& policy) {

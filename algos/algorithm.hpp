@@ -10,15 +10,18 @@
 
 #include "agents/policies/gaussian_policy.hpp"
 #include "algos/algo_config.hpp"
+#include "core/torch/shard.hpp"
 
 namespace lwrl {
 
 // What an update sees: the batch's (raw) observations, the sampled actions, the advantages
-// and pi_old evaluated on the observations before the update.
+// and pi_old evaluated on the observations before the update. In distributed training they
+// are this rank's rows of the batch (`shard`); every mean is over the whole batch.
 struct UpdateData {
   torch::Tensor obs, actions, advantages;
   GaussianDist old_dist;
   torch::Tensor old_log_probs;
+  Shard shard;  // a single process by default
 };
 
 using UpdateStats = std::map<std::string, double>;
@@ -41,10 +44,13 @@ class Algorithm {
 
 // The importance-sampled surrogate loss  L = -mean(ratio A) - c_H mean(H) + regulariser
 // (REFERENCE.md item 6, NPO); ratio = exp(log pi(a|s) - log pi_old(a|s)).
+// In distributed training both return this rank's share (Shard::mean): data.shard.total of
+// the value is the batch's.
 torch::Tensor surrogate_loss(GaussianPolicy& policy, const GaussianDist& dist,
                              const UpdateData& data, double entropy_coef);
 // Mean KL(pi_old || pi) over the batch.
-torch::Tensor mean_kl(const GaussianDist& old_dist, const GaussianDist& dist);
+torch::Tensor mean_kl(const GaussianDist& old_dist, const GaussianDist& dist,
+                      const Shard& shard = {});
 
 std::unique_ptr<Algorithm> make_algorithm(const AlgoConfig& cfg, GaussianPolicy& policy);
 

@@ -9,15 +9,17 @@ namespace lwrl {
 
 FisherVectorProduct::FisherVectorProduct(GaussianPolicy& policy, const torch::Tensor& obs,
                                          const GaussianDist& old_dist,
-                                         const std::vector<torch::Tensor>& params, double damping)
-    : params_(params), damping_(damping) {
-  const torch::Tensor kl = mean_kl(old_dist, policy->dist(obs));
+                                         const std::vector<torch::Tensor>& params, double damping,
+                                         const Shard& shard, int64_t count)
+    : params_(params), damping_(damping), shard_(shard) {
+  const torch::Tensor kl =
+      shard.mean(GaussianPolicyImpl::kl(old_dist, policy->dist(obs)), count);
   grad_kl_ = flat_grad(kl, params_, /*create_graph=*/true);
 }
 
 torch::Tensor FisherVectorProduct::operator()(const torch::Tensor& v) const {
   const torch::Tensor gv = (grad_kl_ * v.detach()).sum();
-  return flat_grad(gv, params_, false, /*retain_graph=*/true) + damping_ * v;
+  return shard_.total(flat_grad(gv, params_, false, /*retain_graph=*/true)) + damping_ * v;
 }
 
 namespace {
@@ -37,21 +39,26 @@ UpdateStats Npo::update(GaussianPolicy& policy, const UpdateData& data) {
   std::vector<torch::Tensor> params, reference;
   split_params(policy, data.obs, params, reference);
   const double delta = cfg_.step_size;
+  const Shard& shard = data.shard;  // sums over the ranks (identities in one process)
 
   const torch::Tensor loss_before_t =
       surrogate_loss(policy, policy->dist(data.obs), data, cfg_.entropy_coef);
-  const double loss_before = loss_before_t.item<double>();
-  const torch::Tensor g = flat_grad(loss_before_t, params);
+  const double loss_before = shard.total(loss_before_t.item<double>());
+  const torch::Tensor g = shard.total(flat_grad(loss_before_t, params));
 
-  // Fisher-vector products on every k-th sample (REFERENCE.md item 6: a known speed-up).
+  // Fisher-vector products on every k-th sample of the batch (REFERENCE.md item 6: a known
+  // speed-up).
   torch::Tensor fvp_obs = data.obs;
   GaussianDist fvp_old = data.old_dist;
+  int64_t fvp_rows = shard.global_rows;
   if (cfg_.fvp_subsample > 1) {
-    const torch::Tensor idx = torch::arange(0, data.obs.size(0), cfg_.fvp_subsample);
+    const torch::Tensor idx =
+        shard.distributed() ? shard.every_kth(cfg_.fvp_subsample, &fvp_rows)
+                            : torch::arange(0, data.obs.size(0), cfg_.fvp_subsample);
     fvp_obs = data.obs.index_select(0, idx);
     fvp_old = {data.old_dist.mean.index_select(0, idx), data.old_dist.log_std.index_select(0, idx)};
   }
-  const FisherVectorProduct Hv(policy, fvp_obs, fvp_old, params, cfg_.cg_damping);
+  const FisherVectorProduct Hv(policy, fvp_obs, fvp_old, params, cfg_.cg_damping, shard, fvp_rows);
   const torch::Tensor x = conjugate_gradient(Hv, g, cfg_.cg_iters);
   const double xHx = x.dot(Hv(x)).item<double>();
   const double initial_step = std::sqrt(2.0 * delta / (xHx + 1e-8));
@@ -67,8 +74,8 @@ UpdateStats Npo::update(GaussianPolicy& policy, const UpdateData& data) {
       backtracks = k;
       set_flat_params(params, theta0 - std::pow(cfg_.backtrack_ratio, k) * full_step);
       const GaussianDist d = policy->dist(data.obs);
-      loss_after = surrogate_loss(policy, d, data, cfg_.entropy_coef).item<double>();
-      kl_after = mean_kl(data.old_dist, d).item<double>();
+      loss_after = shard.total(surrogate_loss(policy, d, data, cfg_.entropy_coef).item<double>());
+      kl_after = shard.total(mean_kl(data.old_dist, d, shard).item<double>());
       if (std::isfinite(loss_after) && std::isfinite(kl_after) && loss_after < loss_before &&
           kl_after <= delta) {
         accepted = true;

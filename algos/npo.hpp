@@ -13,18 +13,21 @@
 
 namespace lwrl {
 
-// H v = d/dtheta ((d/dtheta mean KL) . v) + damping v, reusing the KL gradient graph.
+// H v = d/dtheta ((d/dtheta mean KL) . v) + damping v, reusing the KL gradient graph. In
+// distributed training obs are this rank's rows of `count` global ones and the products are
+// summed over the ranks.
 class FisherVectorProduct {
  public:
   FisherVectorProduct(GaussianPolicy& policy, const torch::Tensor& obs,
                       const GaussianDist& old_dist, const std::vector<torch::Tensor>& params,
-                      double damping);
+                      double damping, const Shard& shard = {}, int64_t count = 0);
   torch::Tensor operator()(const torch::Tensor& v) const;
 
  private:
   std::vector<torch::Tensor> params_;
   torch::Tensor grad_kl_;
   double damping_;
+  Shard shard_;
 };
 
 class Npo : public Algorithm {

@@ -3,11 +3,16 @@
 //   L = -mean(min(r A, clip(r, 1-eps, 1+eps) A)) + regulariser,  r = pi / pi_old,
 // minimised by Adam over `epochs` passes of `minibatches` shuffled minibatches, with
 // per-minibatch advantage normalisation, gradient-norm clipping and optional KL early stop.
+// Distributed: every rank draws the same permutation of the global batch; a minibatch is a set
+// of global rows, each rank takes the ones it holds and the gradients are summed over ranks.
 #include "algos/algorithm.hpp"
 
 namespace lwrl {
 
-// The clipped loss of one minibatch.
+// min(r A, clip(r, 1-eps, 1+eps) A) per row.
+torch::Tensor ppo_clip_objective(const torch::Tensor& log_probs, const torch::Tensor& old_log_probs,
+                                 const torch::Tensor& advantages, double clip_range);
+// The clipped loss of one minibatch: -mean(ppo_clip_objective).
 torch::Tensor ppo_clip_loss(const torch::Tensor& log_probs, const torch::Tensor& old_log_probs,
                             const torch::Tensor& advantages, double clip_range);
 

@@ -10,11 +10,12 @@ namespace lwrl {
 UpdateStats PpoPenalty::update(GaussianPolicy& policy, const UpdateData& data) {
   const auto params = policy->trainable_parameters();
   const torch::Tensor theta0 = get_flat_params(params);
+  const Shard& s = data.shard;  // distributed: losses and gradients summed over the ranks
   double loss_before;
   {
     torch::NoGradGuard g;
-    loss_before = surrogate_loss(policy, policy->dist(data.obs), data, cfg_.entropy_coef)
-                      .item<double>();
+    loss_before = s.total(surrogate_loss(policy, policy->dist(data.obs), data, cfg_.entropy_coef)
+                              .item<double>());
   }
   double loss_after = loss_before, kl = 0.0;
   int tries = 0;
@@ -26,16 +27,18 @@ UpdateStats PpoPenalty::update(GaussianPolicy& policy, const UpdateData& data) {
       lbfgs.zero_grad();
       const GaussianDist d = policy->dist(data.obs);
       torch::Tensor loss = surrogate_loss(policy, d, data, cfg_.entropy_coef) +
-                           beta * mean_kl(data.old_dist, d);
+                           beta * mean_kl(data.old_dist, d, s);
       loss.backward();
-      return loss;
+      if (!s.distributed()) return loss;
+      s.sum_gradients(params);
+      return torch::tensor(s.total(loss.item<double>()), loss.options());
     };
     lbfgs.step(closure);
     {
       torch::NoGradGuard g;
       const GaussianDist d = policy->dist(data.obs);
-      loss_after = surrogate_loss(policy, d, data, cfg_.entropy_coef).item<double>();
-      kl = mean_kl(data.old_dist, d).item<double>();
+      loss_after = s.total(surrogate_loss(policy, d, data, cfg_.entropy_coef).item<double>());
+      kl = s.total(mean_kl(data.old_dist, d, s).item<double>());
     }
     const bool ok = std::isfinite(loss_after) && std::isfinite(kl) && kl <= cfg_.step_size;
     if (ok || beta_ >= cfg_.max_penalty) break;

@@ -11,15 +11,21 @@
 
 namespace lwrl {
 
+// In distributed training the VecEnv holds env slots [first_slot, first_slot + n) of
+// total_slots and the action noise is those rows of one draw for all slots: the ranks' batches
+// together are the batch of one process stepping every slot.
 class Sampler {
  public:
-  Sampler(VecEnv& venv, int steps_per_env) : venv_(venv), steps_per_env_(steps_per_env) {}
+  Sampler(VecEnv& venv, int steps_per_env, int first_slot = 0, int total_slots = 0)
+      : venv_(venv), steps_per_env_(steps_per_env), first_slot_(first_slot),
+        total_slots_(total_slots > 0 ? total_slots : venv.num_envs()) {}
   int steps_per_env() const { return steps_per_env_; }
   Batch collect(GaussianPolicy& policy, at::Generator& gen, uint64_t episode_seed);
 
  private:
   VecEnv& venv_;
   int steps_per_env_;
+  int first_slot_, total_slots_;
 };
 
 }  // namespace lwrl

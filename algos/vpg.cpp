@@ -7,21 +7,25 @@ Vpg::Vpg(const AlgoConfig& cfg, GaussianPolicy& policy)
       adam_(policy->trainable_parameters(), torch::optim::AdamOptions(cfg.learning_rate)) {}
 
 UpdateStats Vpg::update(GaussianPolicy& policy, const UpdateData& data) {
+  const Shard& s = data.shard;  // distributed: this rank's share, gradients summed over ranks
+  const auto pg_loss = [&](const GaussianDist& d) {
+    return -s.mean(GaussianPolicyImpl::log_prob(d, data.actions) * data.advantages) +
+           s.once(policy->regularizer());
+  };
   const GaussianDist d = policy->dist(data.obs);
-  torch::Tensor loss = -(GaussianPolicyImpl::log_prob(d, data.actions) * data.advantages).mean() +
-                       policy->regularizer();
-  if (cfg_.entropy_coef > 0) loss = loss - cfg_.entropy_coef * GaussianPolicyImpl::entropy(d).mean();
+  torch::Tensor loss = pg_loss(d);
+  if (cfg_.entropy_coef > 0) loss = loss - cfg_.entropy_coef * s.mean(GaussianPolicyImpl::entropy(d));
   adam_.zero_grad();
   loss.backward();
+  s.sum_gradients(policy->trainable_parameters());
   adam_.step();
   torch::NoGradGuard g;
   const GaussianDist after = policy->dist(data.obs);
-  const double loss_after =
-      (-(GaussianPolicyImpl::log_prob(after, data.actions) * data.advantages).mean() +
-       policy->regularizer()).item<double>();
-  return {{"LossBefore", loss.item<double>()}, {"LossAfter", loss_after},
-          {"MeanKL", mean_kl(data.old_dist, after).item<double>()},
-          {"dLoss", loss.item<double>() - loss_after}};
+  const double loss_before = s.total(loss.item<double>());
+  const double loss_after = s.total(pg_loss(after).item<double>());
+  return {{"LossBefore", loss_before}, {"LossAfter", loss_after},
+          {"MeanKL", s.total(mean_kl(data.old_dist, after, s).item<double>())},
+          {"dLoss", loss_before - loss_after}};
 }
 
 }  // namespace lwrl

@@ -21,7 +21,10 @@ void set_log_level(const std::string& level) {
 void log_to_file(const std::string& path) {
   auto sink = std::make_shared<spdlog::sinks::basic_file_sink_mt>(path, false);
   sink->set_pattern("[%Y-%m-%d %H:%M:%S] %l %v");
-  log().sinks().push_back(sink);
+  auto& sinks = log().sinks();
+  for (auto it = sinks.begin(); it != sinks.end();)
+    it = std::dynamic_pointer_cast<spdlog::sinks::basic_file_sink_mt>(*it) ? sinks.erase(it) : it + 1;
+  sinks.push_back(sink);
 }
 
 }  // namespace lwrl

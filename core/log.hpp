@@ -9,7 +9,7 @@ namespace lwrl {
 spdlog::logger& log();
 // Sets the level ("trace", "debug", "info", "warn", "error", "off").
 void set_log_level(const std::string& level);
-// Adds a file sink (e.g. runs/<exp>/<seed>/train.log).
+// Logs to this file too (e.g. runs/<exp>/<seed>/train.log), instead of an earlier one.
 void log_to_file(const std::string& path);
 
 }  // namespace lwrl

@@ -5,9 +5,14 @@
 
 namespace lwrl {
 
-VecEnv::VecEnv(const EnvFactory& factory, int num_envs, int num_threads)
-    : pool_(num_threads) {
+VecEnv::VecEnv(const EnvFactory& factory, int num_envs, int num_threads, int first_slot,
+               int total_slots)
+    : pool_(num_threads),
+      first_slot_(static_cast<uint64_t>(first_slot)),
+      total_slots_(static_cast<uint64_t>(total_slots > 0 ? total_slots : num_envs)) {
   if (num_envs < 1) throw std::invalid_argument("VecEnv: num_envs must be >= 1");
+  if (first_slot < 0 || static_cast<uint64_t>(first_slot + num_envs) > total_slots_)
+    throw std::invalid_argument("VecEnv: slots outside [0, total_slots)");
   for (int i = 0; i < num_envs; ++i) envs_.push_back(factory());
   obs_size_ = spec().obs_size();
   act_size_ = spec().act_size();
@@ -29,7 +34,7 @@ VecEnv::VecEnv(const EnvFactory& factory, int num_envs, int num_threads)
 }
 
 uint64_t VecEnv::next_seed(int i) {
-  return seed_ + static_cast<uint64_t>(i) + episode_index_[i]++ * envs_.size();
+  return seed_ + first_slot_ + static_cast<uint64_t>(i) + episode_index_[i]++ * total_slots_;
 }
 
 void VecEnv::reset(uint64_t seed) {

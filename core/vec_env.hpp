@@ -2,7 +2,9 @@
 // N environments stepped together (DESIGN.md "VecEnv"): one contiguous observation batch
 // [N x obs_size] (a tensor can view it without a copy), a small thread pool, auto-reset.
 // Env i starts its k-th episode with seed + i + k N, so runs are reproducible and the
-// results do not depend on the number of threads.
+// results do not depend on the number of threads. In distributed training a rank's VecEnv
+// holds the slots [first_slot, first_slot + n) of N = total_slots: slot j starts its k-th
+// episode with seed + j + k N, the episodes of one process stepping all N slots.
 #include <cstdint>
 #include <memory>
 #include <vector>
@@ -14,7 +16,8 @@ namespace lwrl {
 
 class VecEnv {
  public:
-  VecEnv(const EnvFactory& factory, int num_envs, int num_threads = 1);
+  VecEnv(const EnvFactory& factory, int num_envs, int num_threads = 1, int first_slot = 0,
+         int total_slots = 0);  // total_slots 0: num_envs
 
   const EnvSpec& spec() const { return envs_.front()->spec(); }
   int num_envs() const { return static_cast<int>(envs_.size()); }
@@ -47,6 +50,7 @@ class VecEnv {
   ThreadPool pool_;
   std::size_t obs_size_, act_size_;
   uint64_t seed_ = 0;
+  uint64_t first_slot_ = 0, total_slots_ = 0;
   std::vector<uint64_t> episode_index_;
   std::vector<float> obs_, final_obs_;
   std::vector<double> rewards_, running_return_, finished_return_;

@@ -17,7 +17,8 @@ struct RunDir {
   std::string file(const std::string& name) const { return path + "/" + name; }
 };
 
-// runs/<name>/<seed> unless `out` is given.
+// runs/<name>/<seed> unless `out` is given; run_dir_for names it, make_run_dir also creates it.
+RunDir run_dir_for(const std::string& out, const std::string& name, uint64_t seed);
 RunDir make_run_dir(const std::string& out, const std::string& name, uint64_t seed);
 
 }  // namespace lwrl

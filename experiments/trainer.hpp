@@ -5,6 +5,10 @@
 // A NaN or Inf in the batch, the losses or the parameters stops the run with a message naming
 // what; the last good checkpoint stays on disk. Resuming restores policy, baseline, optimiser,
 // generator and iteration: it continues exactly as an uninterrupted run.
+// Distributed (issue 8): with a communicator of R ranks, each rank steps num_envs / R env slots
+// with its own episode seeds; rank 0's state (fresh or resumed) is broadcast at the start,
+// every reduction of the update spans all ranks so that their parameters stay bit-identical,
+// and only rank 0 writes the run directory.
 #include <atomic>
 #include <functional>
 #include <map>
@@ -16,6 +20,8 @@
 #include "algos/algorithm.hpp"
 #include "algos/sampler.hpp"
 #include "core/csv.hpp"
+#include "core/checkpoint.hpp"
+#include "core/dist/communicator.hpp"
 #include "core/vec_env.hpp"
 #include "experiments/experiment.hpp"
 #include "experiments/run_dir.hpp"
@@ -32,7 +38,8 @@ using ProgressRow = std::map<std::string, double>;
 
 class Trainer {
  public:
-  Trainer(const Experiment& exp, RunDir run, bool resume);
+  Trainer(const Experiment& exp, RunDir run, bool resume,
+          dist::Communicator& comm = dist::local());
   // Runs the remaining iterations; returns false when `stop` was raised (a checkpoint is
   // written first). `on_iteration` sees each progress row (for the progress bar).
   bool run(const std::atomic<bool>* stop = nullptr,
@@ -46,11 +53,16 @@ class Trainer {
 
  private:
   ProgressRow iterate();
-  void load_checkpoint();
+  Checkpoint state() const;
+  void restore(const Checkpoint& c, const std::string& origin);
+  void update_normalizer(const torch::Tensor& obs);
+  void add_episode_stats(const Batch& batch, ProgressRow& row) const;
   void check_finite(const torch::Tensor& t, const std::string& what) const;
 
   const Experiment& exp_;
   RunDir run_;
+  dist::Communicator* comm_;
+  int first_slot_ = 0;  // this rank's env slots: [first_slot_, first_slot_ + venv_->num_envs())
   std::unique_ptr<VecEnv> venv_;
   std::unique_ptr<Env> eval_env_;  // for the deterministic evaluation episode (eval_every)
   GaussianPolicy policy_{nullptr};

@@ -48,7 +48,8 @@ class ZeroBaseline final : public Baseline {
   torch::Tensor predict(const torch::Tensor& obs, const torch::Tensor&) override {
     return torch::zeros({obs.size(0)});
   }
-  void fit(const torch::Tensor&, const torch::Tensor&, const torch::Tensor&) override {}
+  void fit(const torch::Tensor&, const torch::Tensor&, const torch::Tensor&,
+           const Shard&) override {}
   std::string to_bytes() override { return tensors_to_bytes({torch::zeros({0})}); }
   void from_bytes(const std::string& bytes) override {
     tensors_from_bytes(bytes, "zero baseline");
@@ -66,7 +67,8 @@ class LinearFeatureBaseline final : public Baseline {
     return linear_baseline_features(obs, t).matmul(coeffs_).to(torch::kFloat32);
   }
 
-  void fit(const torch::Tensor& obs, const torch::Tensor& t, const torch::Tensor& returns) override {
+  void fit(const torch::Tensor& obs, const torch::Tensor& t, const torch::Tensor& returns,
+           const Shard& shard) override {
     const torch::Tensor x = linear_baseline_features(obs, t).contiguous();
     const torch::Tensor y = returns.to(torch::kFloat64).reshape({-1}).contiguous();
     const int64_t n = x.size(0), f = x.size(1);
@@ -77,7 +79,11 @@ class LinearFeatureBaseline final : public Baseline {
     Eigen::MatrixXd gram = Eigen::MatrixXd::Zero(f, f);
     gram.selfadjointView<Eigen::Lower>().rankUpdate(X.transpose());
     gram = gram.selfadjointView<Eigen::Lower>();
-    const Eigen::VectorXd rhs = X.transpose() * Y;
+    Eigen::VectorXd rhs = X.transpose() * Y;
+    if (shard.distributed()) {  // X^T X and X^T y are sums over rows: sum them over the ranks
+      shard.comm->allreduce_sum(span<double>(gram.data(), static_cast<std::size_t>(gram.size())));
+      shard.comm->allreduce_sum(span<double>(rhs.data(), static_cast<std::size_t>(rhs.size())));
+    }
     double r = ridge_;
     for (int attempt = 0; attempt < 5; ++attempt, r *= 10) {
       Eigen::MatrixXd a = gram;
@@ -151,13 +157,24 @@ class ValueNetBaseline final : public Baseline {
     return net_->forward(obs, t) * ret_std_ + ret_mean_;
   }
 
-  void fit(const torch::Tensor& obs, const torch::Tensor& t, const torch::Tensor& returns) override {
-    const int64_t n = obs.size(0);
+  void fit(const torch::Tensor& obs, const torch::Tensor& t, const torch::Tensor& returns,
+           const Shard& shard) override {
+    // Distributed: the shuffle is one of the global rows (the same on every rank); each rank
+    // takes the rows of a minibatch it holds and the gradients are summed over the ranks.
+    const int64_t n = shard.distributed() ? shard.global_rows : obs.size(0);
     if (n == 0) return;
-    const torch::Tensor y = returns.to(torch::kFloat32).reshape({n});
-    ret_mean_ = y.mean().item<double>();
-    ret_std_ = n > 1 ? std::max(y.std().item<double>(), 1e-6) : 1.0;
+    const torch::Tensor y = returns.to(torch::kFloat32).reshape({-1});
+    if (shard.distributed()) {
+      const double m = shard.total(y.to(torch::kFloat64).sum().item<double>()) / n;
+      const double var = shard.variance(y);
+      ret_mean_ = m;
+      ret_std_ = n > 1 ? std::max(std::sqrt(var), 1e-6) : 1.0;
+    } else {
+      ret_mean_ = y.mean().item<double>();
+      ret_std_ = n > 1 ? std::max(y.std().item<double>(), 1e-6) : 1.0;
+    }
     const torch::Tensor target = (y - ret_mean_) / ret_std_;
+    const auto params = net_->parameters();
     rng_.reseed(cfg_.seed * 1000003ull + static_cast<uint64_t>(fits_++));  // resumable shuffles
     std::vector<int64_t> perm(n);
     for (int64_t i = 0; i < n; ++i) perm[i] = i;
@@ -166,12 +183,16 @@ class ValueNetBaseline final : public Baseline {
         std::swap(perm[i], perm[static_cast<int64_t>(rng_.next_u64() % (i + 1))]);
       const torch::Tensor p = torch::tensor(perm, torch::kInt64);
       for (int64_t s = 0; s < n; s += cfg_.minibatch_size) {
-        const torch::Tensor idx = p.slice(0, s, std::min(n, s + cfg_.minibatch_size));
+        const int64_t end = std::min(n, s + cfg_.minibatch_size);
+        const torch::Tensor idx = shard.select(p.slice(0, s, end));
         opt_.zero_grad();
-        const torch::Tensor loss =
-            (net_->forward(obs.index_select(0, idx), t.index_select(0, idx)) -
-             target.index_select(0, idx)).pow(2).mean();
-        loss.backward();
+        if (idx.numel() > 0) {
+          const torch::Tensor err =
+              net_->forward(obs.index_select(0, idx), t.index_select(0, idx)) -
+              target.index_select(0, idx);
+          shard.mean(err.pow(2), end - s).backward();
+        }
+        shard.sum_gradients(params);
         opt_.step();
       }
     }

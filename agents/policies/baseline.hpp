@@ -9,6 +9,7 @@
 
 #include "core/config.hpp"
 #include "core/env.hpp"
+#include "core/torch/shard.hpp"
 
 namespace lwrl {
 
@@ -17,8 +18,10 @@ class Baseline {
   virtual ~Baseline() = default;
   // obs: normalised obs [B, obs_shape...]; t: time step within the episode [B] (float)
   virtual torch::Tensor predict(const torch::Tensor& obs, const torch::Tensor& t) = 0;  // [B]
-  virtual void fit(const torch::Tensor& obs, const torch::Tensor& t,
-                   const torch::Tensor& returns) = 0;
+  // In distributed training the rows are this rank's share of the batch and the fit is the
+  // one of the whole batch (sums over the ranks), identical on every rank.
+  virtual void fit(const torch::Tensor& obs, const torch::Tensor& t, const torch::Tensor& returns,
+                   const Shard& shard = {}) = 0;
   virtual std::string to_bytes() = 0;
   virtual void from_bytes(const std::string& bytes) = 0;  // InputError on a foreign blob
 };

@@ -144,6 +144,16 @@ torch::Tensor GaussianPolicyImpl::sample(const GaussianDist& d, at::Generator& g
   return d.mean.detach() + torch::exp(d.log_std.detach()) * eps;
 }
 
+torch::Tensor GaussianPolicyImpl::sample_rows(const GaussianDist& d, at::Generator& gen,
+                                              int64_t first, int64_t total) {
+  torch::NoGradGuard ng;
+  std::vector<int64_t> shape(d.mean.sizes().begin(), d.mean.sizes().end());
+  const int64_t rows = shape[0];
+  shape[0] = total;
+  const torch::Tensor eps = torch::randn(shape, gen, d.mean.options()).narrow(0, first, rows);
+  return d.mean.detach() + torch::exp(d.log_std.detach()) * eps;
+}
+
 // log N(a; mu, sigma) = -1/2 sum_i [((a_i - mu_i)/sigma_i)^2 + 2 log sigma_i + log 2 pi]
 torch::Tensor GaussianPolicyImpl::log_prob(const GaussianDist& d, const torch::Tensor& a) {
   const torch::Tensor z = (a - d.mean) * torch::exp(-d.log_std);

@@ -36,6 +36,10 @@ class GaussianPolicyImpl : public torch::nn::Module {
   // per element (identity where a bound is infinite).
   GaussianDist dist(const torch::Tensor& obs);
   torch::Tensor sample(const GaussianDist& d, at::Generator& gen);                 // [B, A]
+  // The rows [first, first + B) of a draw for `total` rows: a rank's share of the actions of
+  // one process sampling all env slots with the same generator.
+  torch::Tensor sample_rows(const GaussianDist& d, at::Generator& gen, int64_t first,
+                            int64_t total);
   static torch::Tensor log_prob(const GaussianDist& d, const torch::Tensor& a);    // [B]
   static torch::Tensor entropy(const GaussianDist& d);                             // [B]
   static torch::Tensor kl(const GaussianDist& old_d, const GaussianDist& new_d);   // [B]

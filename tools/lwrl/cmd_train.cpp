@@ -1,22 +1,16 @@
 // lwrl train EXP.yaml: trains, writes the run directory, exports policy.pt and compares the
-// trained policy with the experiment's expert controllers.
-#include <csignal>
+// trained policy with the experiment's expert controllers. Under mpirun every rank trains its
+// share of each batch and rank 0 writes and evaluates.
 #include <iostream>
 
-#include "agents/policies/export.hpp"
-#include "core/log.hpp"
 #include "experiments/policy_controller.hpp"
 #include "experiments/report.hpp"
-#include "experiments/trainer.hpp"
 #include "tools/lwrl/commands.hpp"
-#include "tools/lwrl/progress_bar.hpp"
+#include "tools/lwrl/train_run.hpp"
 
 namespace lwrl::cli {
 
 namespace {
-std::atomic<bool> g_stop{false};
-extern "C" void on_signal(int) { g_stop = true; }
-
 struct TrainArgs {
   std::string experiment, out;
   std::vector<std::string> sets;
@@ -26,28 +20,13 @@ struct TrainArgs {
 };
 
 int train(const TrainArgs& a) {
+  dist::Communicator& comm = dist::world();
   const Experiment exp = Experiment::load(a.experiment, a.sets, a.seed);
-  const RunDir run = make_run_dir(a.out, exp.name, exp.seed);
-  log_to_file(run.log());
-  log().info("training {} ({}, {} on {}) seed {} -> {}", exp.name, a.experiment, exp.algo.name,
-             exp.env_type, exp.seed, run.path);
-  Trainer trainer(exp, run, a.resume);
-  std::signal(SIGINT, on_signal);
-  std::signal(SIGTERM, on_signal);
-  ProgressBar bar(trainer.iteration(), exp.train.iterations);
-  const bool finished = trainer.run(&g_stop, [&](const ProgressRow& r) { bar.update(r); });
-  bar.finish();
-  std::signal(SIGINT, SIG_DFL);
-  std::signal(SIGTERM, SIG_DFL);
-  if (!finished) {
-    log().warn("interrupted at iteration {}: checkpoint written to {}; continue with --resume",
-               trainer.iteration(), run.checkpoint());
-    return 130;
-  }
-  export_policy(trainer.policy(), run.policy());
-  log().info("wrote {}", run.policy());
-  if (a.no_eval) return 0;
-  PolicyController learned(trainer.policy(), exp.name);
+  const RunDir run = run_dir_for(a.out, exp.name, exp.seed);
+  std::unique_ptr<Trainer> trainer;
+  if (!train_run(exp, run, a.resume, comm, &trainer)) return 130;
+  if (a.no_eval || !comm.is_root()) return 0;
+  PolicyController learned(trainer->policy(), exp.name);
   const int episodes = a.eval_episodes > 0 ? a.eval_episodes : exp.eval.episodes;
   const auto evals = evaluate_experiment(exp, {{exp.name, &learned}}, episodes);
   std::cout << write_report(evals, run.path, "eval") << std::flush;

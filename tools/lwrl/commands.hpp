@@ -19,6 +19,10 @@ void add_export(CLI::App& app, Action& run);
 void add_import(CLI::App& app, Action& run);
 void add_plot(CLI::App& app, Action& run);
 void add_bench(CLI::App& app, Action& run);
+void add_sweep(CLI::App& app, Action& run);
+
+// `lwrl sweep --seeds`: "0-9" or "0,3,7" (InputError on anything else).
+std::vector<uint64_t> parse_seeds(const std::string& text);
 
 // The source tree (for tools/plot.py and tools/bench.sh): $LWRL_SOURCE_DIR or the build's.
 std::string source_dir();

@@ -4,6 +4,7 @@
 #include <cstdlib>
 #include <iostream>
 
+#include "core/dist/communicator.hpp"
 #include "core/error.hpp"
 #include "core/log.hpp"
 #include "tools/lwrl/commands.hpp"
@@ -24,6 +25,7 @@ std::string python() {
 
 int main(int argc, char** argv) {
   using namespace lwrl;
+  dist::Session mpi(&argc, &argv);  // MPI when started by mpirun / srun, else nothing
   CLI::App app{"lwrl: reinforcement learning for the control of discretized PDEs "
                "(LWR / Godunov, Cell Transmission Model) on LibTorch"};
   app.require_subcommand(1);
@@ -32,6 +34,7 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "off"}));
   cli::Action run;
   cli::add_train(app, run);
+  cli::add_sweep(app, run);
   cli::add_eval(app, run);
   cli::add_compare(app, run);
   cli::add_export(app, run);
@@ -63,16 +66,14 @@ int main(int argc, char** argv) {
   }
   set_log_level(level);
   torch::set_num_threads(1);
+  // A failure on one MPI rank ends every rank (MPI_Abort): none is left waiting.
   try {
     return run();
   } catch (const InputError& e) {
-    std::cerr << "lwrl: error: " << e.what() << "\n";
-    return 2;
+    return dist::fail(std::string("error: ") + e.what(), 2);
   } catch (const c10::Error& e) {
-    std::cerr << "lwrl: failed: " << e.what_without_backtrace() << "\n";
-    return 1;
+    return dist::fail(std::string("failed: ") + e.what_without_backtrace(), 1);
   } catch (const std::exception& e) {
-    std::cerr << "lwrl: failed: " << e.what() << "\n";
-    return 1;
+    return dist::fail(std::string("failed: ") + e.what(), 1);
   }
 }

@@ -77,6 +77,7 @@ Trainer::Trainer(const Experiment& exp, RunDir run, bool resume, dist::Communica
     if (!root) restore(Checkpoint::parse(bytes, "rank 0's state"), "rank 0's state");
   }
   if (!root) return;  // only rank 0 writes the run directory
+  std::filesystem::create_directories(run_.path);
   atomic_write(run_.config(), exp.resolved_yaml());
   progress_ = std::make_unique<CsvWriter>(run_.progress(), progress_columns(),
                                           resume && have_checkpoint);

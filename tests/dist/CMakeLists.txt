@@ -1,0 +1,49 @@
+# Distributed training (issue 8). Each gtest program runs in one process (every collective is
+# the identity) and, when lwrl was built with MPI, again under `mpiexec -n 2`.
+function(lwrl_dist_test name)
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${T_SOURCES} mpi_gtest_main.cpp)
+  target_link_libraries(${name} PRIVATE ${T_LIBS} lwrl_dist GTest::gtest)
+  lwrl_warnings(${name})
+  target_compile_definitions(${name} PRIVATE LWRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  add_test(NAME ${name} COMMAND ${name})
+  set_tests_properties(${name} PROPERTIES ENVIRONMENT "LWRL_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+  if(LWRL_HAVE_MPI)
+    add_test(NAME ${name}_mpi2 COMMAND ${LWRL_MPIEXEC_2} $<TARGET_FILE:${name}>)
+    set_tests_properties(${name}_mpi2 PROPERTIES TIMEOUT 300
+                         ENVIRONMENT "LWRL_SOURCE_DIR=${PROJECT_SOURCE_DIR};${LWRL_MPI_ENV}")
+  endif()
+endfunction()
+
+if(LWRL_HAVE_MPI)
+  # Open MPI refuses root (CI) without these and more ranks than cores without --oversubscribe.
+  execute_process(COMMAND ${MPIEXEC_EXECUTABLE} --version OUTPUT_VARIABLE mpi_version
+                  ERROR_QUIET)
+  set(LWRL_MPIEXEC_2 ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 2 ${MPIEXEC_PREFLAGS})
+  set(LWRL_MPI_ENV "")
+  if(mpi_version MATCHES "Open MPI|OpenRTE")
+    list(APPEND LWRL_MPIEXEC_2 --oversubscribe)
+    set(LWRL_MPI_ENV "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+  endif()
+endif()
+
+lwrl_dist_test(test_communicator SOURCES test_communicator.cpp LIBS lwrl_core)
+lwrl_dist_test(test_shard SOURCES test_shard.cpp LIBS lwrl_core_torch)
+lwrl_use_torch(test_shard)
+lwrl_dist_test(test_distributed_training SOURCES test_distributed_training.cpp
+               LIBS lwrl_experiments)
+lwrl_use_torch(test_distributed_training)
+
+if(LWRL_HAVE_MPI)
+  # A rank that throws ends the job; the lwrl command under mpiexec (train, resume, sweep).
+  add_executable(rank_failure rank_failure.cpp)
+  target_link_libraries(rank_failure PRIVATE lwrl_dist)
+  string(REPLACE ";" " " mpiexec_2 "${LWRL_MPIEXEC_2}")
+  lwrl_test(test_mpi_cli SOURCES test_mpi_cli.cpp LIBS lwrl_core)
+  target_compile_definitions(test_mpi_cli PRIVATE LWRL_BINARY="$<TARGET_FILE:lwrl>"
+                             RANK_FAILURE="$<TARGET_FILE:rank_failure>"
+                             LWRL_MPIEXEC_2="${mpiexec_2}")
+  add_dependencies(test_mpi_cli lwrl rank_failure)
+  set_tests_properties(test_mpi_cli PROPERTIES TIMEOUT 600
+                       ENVIRONMENT "LWRL_SOURCE_DIR=${PROJECT_SOURCE_DIR};${LWRL_MPI_ENV}")
+endif()

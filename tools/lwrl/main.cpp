@@ -66,6 +66,11 @@ int main(int argc, char** argv) {
   }
   set_log_level(level);
   torch::set_num_threads(1);
+  // Under mpirun only train and sweep use the ranks; any other command runs on rank 0 alone
+  // (the other ranks would write the same files).
+  if (dist::world().distributed() && !dist::world().is_root() && !app.got_subcommand("train") &&
+      !app.got_subcommand("sweep"))
+    return 0;
   // A failure on one MPI rank ends every rank (MPI_Abort): none is left waiting.
   try {
     return run();

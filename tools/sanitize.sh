@@ -5,6 +5,8 @@
 # lwrl_bay_bridge, lwrl_painter, lwrl_pendulum, lwrl_controllers) and runs them with ctest.
 # Any ASan/UBSan report aborts the test, so ctest fails.
 #   tools/sanitize.sh            (env: LWRL_ASAN_DIR=build-asan, LWRL_JOBS=2)
+#   tools/sanitize.sh --all      the whole suite, torch tests and MPI runs included (a full
+#                                sanitizer build of LibTorch code: about an hour on 2 cores)
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 cd "$here"
@@ -22,10 +24,21 @@ TESTS=(
   test_malformed_inputs
 )
 
+all=false
+[[ "${1:-}" == "--all" ]] && all=true
 start=$(date +%s)
 # RelWithDebInfo: optimised (the suite stays fast) with line numbers in the reports.
 cmake -S . -B "$BUILD_DIR" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DLWRL_SANITIZE=address,undefined -DLWRL_BUILD_BENCH=OFF >/dev/null
+
+export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1
+export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
+if $all; then
+  cmake --build "$BUILD_DIR" -j"$JOBS"
+  ctest --test-dir "$BUILD_DIR" --output-on-failure -j"$JOBS"
+  echo "sanitize: whole suite passed in $(( $(date +%s) - start )) s"
+  exit 0
+fi
 
 targets=()
 for t in "${TESTS[@]}"; do
@@ -39,7 +52,5 @@ echo "sanitize: building ${#targets[@]} test targets: ${targets[*]}"
 cmake --build "$BUILD_DIR" -j"$JOBS" --target "${targets[@]}"
 
 regex="^($(IFS='|'; echo "${targets[*]}"))\$"
-export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1
-export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
 ctest --test-dir "$BUILD_DIR" --output-on-failure -j"$JOBS" -R "$regex"
 echo "sanitize: passed in $(( $(date +%s) - start )) s"

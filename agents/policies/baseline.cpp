@@ -165,8 +165,7 @@ class ValueNetBaseline final : public Baseline {
     if (n == 0) return;
     const torch::Tensor y = returns.to(torch::kFloat32).reshape({-1});
     if (shard.distributed()) {
-      const double m = shard.total(y.to(torch::kFloat64).sum().item<double>()) / n;
-      const double var = shard.variance(y);
+      const auto [m, var] = shard.moments(y, n);
       ret_mean_ = m;
       ret_std_ = n > 1 ? std::max(std::sqrt(var), 1e-6) : 1.0;
     } else {

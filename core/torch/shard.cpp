@@ -69,23 +69,24 @@ void Shard::sum_gradients(const std::vector<torch::Tensor>& params) const {
   }
 }
 
-torch::Tensor Shard::standardize(const torch::Tensor& q, int64_t count) const {
-  if (!distributed()) return (q - q.mean()) / (q.std() + 1e-8);
+std::pair<double, double> Shard::moments(const torch::Tensor& q, int64_t count) const {
   const torch::Tensor qd = q.detach().to(torch::kFloat64);
   const torch::Tensor s = total(torch::stack({qd.sum(), (qd * qd).sum()}));
   const double n = static_cast<double>(count);
   const double m = s[0].item<double>() / n;
   const double var = n > 1 ? std::max(0.0, (s[1].item<double>() - n * m * m) / (n - 1)) : 0.0;
+  return {m, var};
+}
+
+torch::Tensor Shard::standardize(const torch::Tensor& q, int64_t count) const {
+  if (!distributed()) return (q - q.mean()) / (q.std() + 1e-8);
+  const auto [m, var] = moments(q, count);
   return (q - m) / (std::sqrt(var) + 1e-8);
 }
 
 double Shard::variance(const torch::Tensor& q) const {
   if (!distributed()) return q.var().item<double>();
-  const torch::Tensor qd = q.detach().to(torch::kFloat64);
-  const torch::Tensor s = total(torch::stack({qd.sum(), (qd * qd).sum()}));
-  const double n = static_cast<double>(global_rows);
-  const double m = s[0].item<double>() / n;
-  return n > 1 ? std::max(0.0, (s[1].item<double>() - n * m * m) / (n - 1)) : 0.0;
+  return moments(q, global_rows).second;
 }
 
 torch::Tensor sum_over_ranks(dist::Communicator& comm, const torch::Tensor& t) {

@@ -7,6 +7,7 @@
 // (up to float rounding). In a single process every operation is the plain torch one.
 #include <torch/torch.h>
 
+#include <utility>
 #include <vector>
 
 #include "core/dist/communicator.hpp"
@@ -43,6 +44,9 @@ struct Shard {
   double total(double x) const;
   torch::Tensor total(const torch::Tensor& t) const;
   void sum_gradients(const std::vector<torch::Tensor>& params) const;
+  // Mean and unbiased variance of q over `count` global rows (from the sums of q and q^2 in
+  // double precision).
+  std::pair<double, double> moments(const torch::Tensor& q, int64_t count) const;
   // (q - mean) / (std + 1e-8) with the mean and unbiased std over `count` global rows.
   torch::Tensor standardize(const torch::Tensor& q, int64_t count) const;
   // Unbiased variance of q over all global rows.

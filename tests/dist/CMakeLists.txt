@@ -31,6 +31,8 @@ endif()
 lwrl_dist_test(test_communicator SOURCES test_communicator.cpp LIBS lwrl_core)
 lwrl_dist_test(test_shard SOURCES test_shard.cpp LIBS lwrl_core_torch)
 lwrl_use_torch(test_shard)
+lwrl_dist_test(test_baseline_fit SOURCES test_baseline_fit.cpp LIBS lwrl_policies)
+lwrl_use_torch(test_baseline_fit)
 lwrl_dist_test(test_distributed_training SOURCES test_distributed_training.cpp
                LIBS lwrl_experiments)
 lwrl_use_torch(test_distributed_training)

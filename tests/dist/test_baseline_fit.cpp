@@ -1,0 +1,62 @@
+// Baseline fits on a rank's share of the batch against the fit of one process on all rows
+// (issue 8): the linear feature baseline (summed normal equations) and the value network
+// (minibatches of the global rows, gradients summed over the ranks) predict the same values.
+#include <gtest/gtest.h>
+
+#include "agents/policies/baseline.hpp"
+#include "core/torch/shard.hpp"
+
+using namespace lwrl;
+
+namespace {
+constexpr int64_t kT = 40, kSlotsPerRank = 2, kObs = 3;
+
+EnvSpec spec() {
+  EnvSpec s;
+  s.name = "fit";
+  s.observation = Box::unbounded({kObs});
+  s.action = Box::uniform({1}, -1.f, 1.f);
+  s.horizon = static_cast<int>(kT);
+  return s;
+}
+
+void expect_same_fit(const BaselineConfig& cfg, double tolerance) {
+  dist::Communicator& w = dist::world();
+  const int64_t n_total = kSlotsPerRank * w.size();
+  const Shard shard = Shard::of_batch(w, kT, kSlotsPerRank, n_total, kSlotsPerRank * w.rank());
+  // A known target: returns are a smooth function of observation and time plus noise.
+  torch::manual_seed(3);
+  const torch::Tensor obs = torch::randn({shard.global_rows, kObs});
+  const torch::Tensor t = (torch::arange(shard.global_rows) / n_total).floor().to(torch::kFloat32);
+  const torch::Tensor ret = obs.select(1, 0) * 2 - obs.select(1, 2).pow(2) + 0.05 * t +
+                            0.1 * torch::randn({shard.global_rows});
+  const auto rows = [&](const torch::Tensor& x) {
+    return shard.distributed() ? x.index_select(0, shard.global_index) : x;
+  };
+  torch::manual_seed(5);
+  auto whole = make_baseline(cfg, spec());
+  torch::manual_seed(5);
+  auto shared = make_baseline(cfg, spec());
+  whole->fit(obs, t, ret);
+  shared->fit(rows(obs), rows(t), rows(ret), shard);
+  const torch::Tensor a = whole->predict(obs, t), b = shared->predict(obs, t);
+  const double scale = a.abs().max().item<double>();
+  EXPECT_GT(scale, 0.1);
+  EXPECT_LT((a - b).abs().max().item<double>(), tolerance * scale);
+}
+}  // namespace
+
+TEST(DistributedBaselineFit, LinearFeatureBaselineEqualsTheWholeBatchFit) {
+  BaselineConfig cfg;
+  cfg.type = "linear";
+  expect_same_fit(cfg, 1e-6);
+}
+
+TEST(DistributedBaselineFit, ValueNetworkEqualsTheWholeBatchFit) {
+  BaselineConfig cfg;
+  cfg.type = "value_net";
+  cfg.hidden = {16};
+  cfg.epochs = 3;
+  cfg.minibatch_size = 24;  // minibatches straddle the ranks' rows unevenly
+  expect_same_fit(cfg, 1e-4);
+}

@@ -33,8 +33,7 @@ Batch Sampler::collect(GaussianPolicy& policy, at::Generator& gen, uint64_t epis
     const torch::Tensor obs = b.obs.narrow(0, static_cast<int64_t>(t) * N, N);
     obs.copy_(obs_tensor(venv_));  // the batch row is the policy's input: one copy
     const GaussianDist d = policy->dist(obs);
-    const torch::Tensor a = total_slots_ == N ? policy->sample(d, gen)
-                                              : policy->sample_rows(d, gen, first_slot_, total_slots_);
+    const torch::Tensor a = policy->sample_rows(d, gen, first_slot_, total_slots_);
     b.actions.narrow(0, static_cast<int64_t>(t) * N, N).copy_(a);
     b.log_probs.narrow(0, static_cast<int64_t>(t) * N, N).copy_(GaussianPolicyImpl::log_prob(d, a));
     const torch::Tensor env_action = policy->to_env_action(a).contiguous();

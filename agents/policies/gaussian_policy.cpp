@@ -139,9 +139,7 @@ GaussianDist GaussianPolicyImpl::dist(const torch::Tensor& obs) {
 }
 
 torch::Tensor GaussianPolicyImpl::sample(const GaussianDist& d, at::Generator& gen) {
-  torch::NoGradGuard ng;
-  const torch::Tensor eps = torch::randn(d.mean.sizes(), gen, d.mean.options());
-  return d.mean.detach() + torch::exp(d.log_std.detach()) * eps;
+  return sample_rows(d, gen, 0, d.mean.size(0));
 }
 
 torch::Tensor GaussianPolicyImpl::sample_rows(const GaussianDist& d, at::Generator& gen,

@@ -112,6 +112,31 @@ TEST(VecEnv, AutoResetStartsANewEpisodeWithAFreshSeed) {
   EXPECT_EQ(venv.total_steps(), 7 * n);
 }
 
+TEST(VecEnv, SlotsOfADistributedRankRunTheEpisodesOfOneProcess) {
+  // Slots [2, 4) of 5 (a rank's share) against envs 2 and 3 of one VecEnv of 5, over several
+  // auto-resets: seeds seed + j + k N, the same observations and rewards.
+  const int n = 5;
+  VecEnv all([] { return std::make_unique<WalkEnv>(); }, n, 1);
+  VecEnv part([] { return std::make_unique<WalkEnv>(); }, 2, 1, /*first_slot=*/2, /*total_slots=*/n);
+  all.reset(100);
+  part.reset(100);
+  std::vector<float> a_all(n, 0.f), a_part(2, 0.f);
+  for (int s = 0; s < 20; ++s) {
+    for (int j = 0; j < n; ++j) a_all[j] = 0.1f * ((s + j) % 3) - 0.1f;
+    a_part = {a_all[2], a_all[3]};
+    all.step(a_all);
+    part.step(a_part);
+    for (int i = 0; i < 2; ++i) {
+      ASSERT_EQ(part.obs()[i * 2], all.obs()[(i + 2) * 2]) << "step " << s;
+      ASSERT_EQ(part.obs()[i * 2 + 1], all.obs()[(i + 2) * 2 + 1]) << "step " << s;
+      ASSERT_EQ(part.rewards()[i], all.rewards()[i + 2]);
+      ASSERT_EQ(part.truncated()[i], all.truncated()[i + 2]);
+    }
+  }
+  EXPECT_THROW(VecEnv([] { return std::make_unique<WalkEnv>(); }, 2, 1, 4, 5),
+               std::invalid_argument);
+}
+
 TEST(VecEnv, RejectsWrongActionCount) {
   VecEnv venv([] { return std::make_unique<WalkEnv>(); }, 2, 1);
   venv.reset(0);

@@ -26,6 +26,12 @@ if(LWRL_HAVE_MPI)
     # (and no CMA single-copy transport: containers often forbid the ptrace it needs)
     set(LWRL_MPI_ENV "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_btl_vader_single_copy_mechanism=none")
   endif()
+  # Under the sanitizers, Open MPI's plugins (dlopen'ed, unloaded at MPI_Finalize) leak at exit
+  # in frames LeakSanitizer cannot name: the MPI runs check memory errors and undefined
+  # behaviour, the single-process runs of the same tests check leaks as well.
+  if(LWRL_SANITIZE)
+    list(APPEND LWRL_MPI_ENV "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
+  endif()
 endif()
 
 lwrl_dist_test(test_communicator SOURCES test_communicator.cpp LIBS lwrl_core)

@@ -6,7 +6,7 @@
 # Any ASan/UBSan report aborts the test, so ctest fails.
 #   tools/sanitize.sh            (env: LWRL_ASAN_DIR=build-asan, LWRL_JOBS=2)
 #   tools/sanitize.sh --all      the whole suite, torch tests and MPI runs included (a full
-#                                sanitizer build of LibTorch code: about an hour on 2 cores)
+#                                sanitizer build of LibTorch code: about 35 minutes on 2 cores)
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 cd "$here"

@@ -84,7 +84,11 @@ Trainer::Trainer(const Experiment& exp, RunDir run, bool resume, dist::Communica
 }
 
 void Trainer::check_finite(const torch::Tensor& t, const std::string& what) const {
-  if (!torch::isfinite(t).all().item<bool>())
+  if (!torch::isfinite(t).all().item<bool>()) check_finite(NAN, what);
+}
+
+void Trainer::check_finite(double v, const std::string& what) const {
+  if (!std::isfinite(v))
     throw TrainingDiverged("iteration " + std::to_string(next_iteration_) + ": " + what +
                            " is not finite (NaN or Inf); training stopped, the last good "
                            "checkpoint is " + run_.checkpoint());
@@ -138,8 +142,7 @@ ProgressRow Trainer::iterate() {
   UpdateStats stats = algo_->update(policy_, data);
   for (const auto& p : policy_->trainable_parameters())
     check_finite(p, "a policy parameter after the " + exp_.algo.name + " update");
-  for (const auto& [k, v] : stats)
-    check_finite(torch::tensor(v), k);
+  for (const auto& [k, v] : stats) check_finite(v, k);
   const double update_time = seconds_since(t1);
 
   const int64_t steps = batch.env_steps() * comm_->size();

@@ -58,6 +58,7 @@ class Trainer {
   void update_normalizer(const torch::Tensor& obs);
   void add_episode_stats(const Batch& batch, ProgressRow& row) const;
   void check_finite(const torch::Tensor& t, const std::string& what) const;
+  void check_finite(double v, const std::string& what) const;
 
   const Experiment& exp_;
   RunDir run_;

@@ -49,8 +49,6 @@ Communicator& local();
 Communicator& world();
 // True when the environment says an MPI launcher started this process.
 bool launched_by_mpi();
-// True when lwrl was built with MPI.
-bool mpi_available();
 
 // Initialises MPI for the lifetime of the object when launched by an MPI launcher (no-op
 // otherwise); MPI calls come from the constructing thread only (MPI_THREAD_FUNNELED).

@@ -99,8 +99,6 @@ bool mpi_running() {
 
 }  // namespace
 
-bool mpi_available() { return true; }
-
 Communicator& world() {
   if (!mpi_running()) return local();
   static MpiCommunicator c;

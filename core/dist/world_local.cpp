@@ -3,7 +3,6 @@
 
 namespace lwrl::dist {
 
-bool mpi_available() { return false; }
 Communicator& world() { return local(); }
 Session::Session(int*, char***) {}
 Session::~Session() = default;

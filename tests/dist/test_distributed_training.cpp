@@ -3,7 +3,8 @@
 //   - the first update is the same (same episodes; to float rounding),
 //   - after 3 iterations the parameters are bit-identical on all ranks,
 //   - only rank 0 writes the run directory.
-// Run as one process the same code checks that the single-process path is unchanged.
+// Run as one process the comparisons are between two single-process runs (determinism only);
+// the distributed checks are those of the mpiexec run (test_distributed_training_mpi2).
 #include <gtest/gtest.h>
 
 #include <cstring>

@@ -61,12 +61,13 @@ int sweep(const SweepArgs& a) {
   const std::vector<uint64_t> seeds = parse_seeds(a.seeds);
   const Experiment base = Experiment::load(a.experiment, a.sets);
   const std::string root = a.out.empty() ? "runs/" + base.name : a.out;
+  const auto run_of = [&](uint64_t s) { return RunDir{root + "/" + std::to_string(s)}; };
+  const auto label_of = [&](uint64_t s) { return base.name + " s" + std::to_string(s); };
   bool interrupted = false;
   for (std::size_t i = 0; i < seeds.size(); ++i) {
     if (static_cast<int>(i % world.size()) != world.rank()) continue;
     const Experiment exp = Experiment::load(a.experiment, a.sets, static_cast<int64_t>(seeds[i]));
-    if (!train_run(exp, run_dir_for(root + "/" + std::to_string(seeds[i]), "", 0), a.resume,
-                   dist::local())) {
+    if (!train_run(exp, run_of(seeds[i]), a.resume, dist::local())) {
       interrupted = true;
       break;
     }
@@ -77,22 +78,21 @@ int sweep(const SweepArgs& a) {
   std::vector<std::unique_ptr<Controller>> owned;
   std::vector<std::pair<std::string, Controller*>> learned;
   for (uint64_t s : seeds) {
-    owned.push_back(load_policy(root + "/" + std::to_string(s) + "/policy.pt", base,
-                                base.name + " s" + std::to_string(s)));
-    learned.push_back({base.name + " s" + std::to_string(s), owned.back().get()});
+    owned.push_back(load_policy(run_of(s).policy(), base, label_of(s)));
+    learned.push_back({label_of(s), owned.back().get()});
   }
   const int episodes = a.episodes > 0 ? a.episodes : base.eval.episodes;
   const auto evals = evaluate_experiment(base, learned, episodes);
   const std::string out = root + "/sweep";
   std::cout << write_report(evals, out, "compare");
-  // Across seeds: the spread of the trained policies' mean return (and VHT).
+  // Across seeds: the spread of the trained policies' mean return (and VHT); their rows come
+  // after the expert controllers'.
   const auto rows = compare(evals);
   std::vector<double> ret, vht, change;
-  for (const auto& r : rows)
-    if (r.label.rfind(base.name + " s", 0) == 0) {
-      ret.push_back(r.ret.mean);
-      if (r.traffic) { vht.push_back(r.vht.mean); change.push_back(r.vht_change_pct); }
-    }
+  for (auto r = rows.end() - static_cast<std::ptrdiff_t>(seeds.size()); r != rows.end(); ++r) {
+    ret.push_back(r->ret.mean);
+    if (r->traffic) { vht.push_back(r->vht.mean); change.push_back(r->vht_change_pct); }
+  }
   std::ostringstream summary;
   summary.precision(6);
   const Interval R = interval95(ret);

@@ -1,5 +1,6 @@
 #pragma once
 // Every algorithm setting with its default in one place (the experiment's `algo:` section).
+// Only the keys of the chosen algorithm are read; a key of another algorithm is an error.
 // Defaults are those of the reference implementations (REFERENCE.md item 6): rllab/garage for
 // VPG, TRPO, TNPG and the KL-penalty PPO; Stable-Baselines3/CleanRL for the clipped PPO.
 #include <string>
@@ -20,8 +21,8 @@ struct AlgoConfig {
   int cg_iters = 10;
   double cg_damping = 1e-5;        // H + damping I
   double backtrack_ratio = 0.8;
-  int max_backtracks = 15;         // TNPG: 1
-  bool accept_violation = false;   // TNPG: true (take the natural step as it is)
+  int max_backtracks = 15;         // TNPG: 1 (garage)
+  bool accept_violation = false;   // true: keep a finite last step even if it fails the search
   int fvp_subsample = 1;           // Fisher-vector products on every k-th sample
   // First-order methods (VPG, PPO-clip): Adam.
   double learning_rate = 1e-3;     // PPO-clip: 3e-4

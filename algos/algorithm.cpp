@@ -10,6 +10,17 @@
 
 namespace lwrl {
 
+UpdateData update_data(const Batch& batch, const Shard& shard, uint64_t seed) {
+  UpdateData d;
+  d.obs = batch.obs;
+  d.actions = batch.actions;
+  d.old_dist = {batch.means, batch.log_stds};
+  d.old_log_probs = batch.log_probs;
+  d.shard = shard;
+  d.seed = seed;
+  return d;
+}
+
 torch::Tensor surrogate_loss(GaussianPolicy& policy, const GaussianDist& dist,
                              const UpdateData& data, double entropy_coef) {
   const torch::Tensor ratio =

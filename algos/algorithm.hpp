@@ -10,19 +10,26 @@
 
 #include "agents/policies/gaussian_policy.hpp"
 #include "algos/algo_config.hpp"
+#include "algos/batch.hpp"
 #include "core/torch/shard.hpp"
 
 namespace lwrl {
 
 // What an update sees: the batch's (raw) observations, the sampled actions, the advantages
-// and pi_old evaluated on the observations before the update. In distributed training they
-// are this rank's rows of the batch (`shard`); every mean is over the whole batch.
+// and pi_old, the policy that acted: its distribution and log-probabilities as recorded at
+// sampling. In distributed training they are this rank's rows of the batch (`shard`); every
+// mean is over the whole batch. `seed` (from the run seed and the iteration) seeds whatever
+// the update draws, e.g. PPO's minibatch shuffles.
 struct UpdateData {
   torch::Tensor obs, actions, advantages;
   GaussianDist old_dist;
   torch::Tensor old_log_probs;
   Shard shard;  // a single process by default
+  uint64_t seed = 0;
 };
+
+// The update's view of a sampled batch (advantages left to the caller).
+UpdateData update_data(const Batch& batch, const Shard& shard, uint64_t seed);
 
 using UpdateStats = std::map<std::string, double>;
 

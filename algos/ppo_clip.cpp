@@ -28,7 +28,9 @@ UpdateStats PpoClip::update(GaussianPolicy& policy, const UpdateData& data) {
   const Shard& s = data.shard;  // distributed: this rank's rows; sums over the ranks
   const int64_t B = s.distributed() ? s.global_rows : data.obs.size(0);
   const int64_t mb = std::max<int64_t>(1, B / cfg_.minibatches);
-  auto gen = at::detail::createCPUGenerator(0x5eed0000ull + static_cast<uint64_t>(updates_++));
+  // The shuffles come from the run seed and the iteration: seeds of a sweep differ, a resumed
+  // run repeats an uninterrupted one.
+  auto gen = at::detail::createCPUGenerator(data.seed);
   const auto params = policy->trainable_parameters();
   // The loss over the whole batch (LossBefore / LossAfter).
   const auto batch_loss = [&](const GaussianDist& d) {
@@ -91,15 +93,14 @@ UpdateStats PpoClip::update(GaussianPolicy& policy, const UpdateData& data) {
           {"LastMinibatchLoss", s.total(last_loss)}};
 }
 
-std::string PpoClip::state_to_bytes() {
-  return std::to_string(updates_) + "\n" + optimizer_to_bytes(adam_);
-}
+std::string PpoClip::state_to_bytes() { return optimizer_to_bytes(adam_); }
 
 void PpoClip::state_from_bytes(const std::string& b) {
-  if (b.empty()) return;
+  // Checkpoints of earlier versions start with an update count line: skip it.
   const auto nl = b.find('\n');
-  updates_ = std::stoll(b.substr(0, nl));
-  optimizer_from_bytes(adam_, b.substr(nl + 1));
+  const bool counted = nl != std::string::npos && nl > 0 &&
+                       b.find_first_not_of("0123456789") == nl;
+  optimizer_from_bytes(adam_, counted ? b.substr(nl + 1) : b);
 }
 
 }  // namespace lwrl

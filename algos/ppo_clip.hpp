@@ -3,6 +3,7 @@
 //   L = -mean(min(r A, clip(r, 1-eps, 1+eps) A)) + regulariser,  r = pi / pi_old,
 // minimised by Adam over `epochs` passes of `minibatches` shuffled minibatches, with
 // per-minibatch advantage normalisation, gradient-norm clipping and optional KL early stop.
+// The shuffles are drawn from UpdateData::seed.
 // Distributed: every rank draws the same permutation of the global batch; a minibatch is a set
 // of global rows, each rank takes the ones it holds and the gradients are summed over ranks.
 #include "algos/algorithm.hpp"
@@ -25,7 +26,6 @@ class PpoClip : public Algorithm {
 
  private:
   torch::optim::Adam adam_;
-  int64_t updates_ = 0;  // seeds the minibatch shuffles: resumed runs shuffle alike
 };
 
 }  // namespace lwrl

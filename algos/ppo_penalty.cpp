@@ -18,8 +18,9 @@ UpdateStats PpoPenalty::update(GaussianPolicy& policy, const UpdateData& data) {
                               .item<double>());
   }
   double loss_after = loss_before, kl = 0.0;
-  int tries = 0;
-  for (; tries < cfg_.max_penalty_itr; ++tries) {
+  int tries = 0;  // L-BFGS runs made
+  while (tries < cfg_.max_penalty_itr) {
+    ++tries;
     set_flat_params(params, theta0);
     torch::optim::LBFGS lbfgs(params, torch::optim::LBFGSOptions(1.0).max_iter(cfg_.lbfgs_iters));
     const double beta = beta_;
@@ -54,7 +55,7 @@ UpdateStats PpoPenalty::update(GaussianPolicy& policy, const UpdateData& data) {
   if (kl < cfg_.step_size / 2) beta_ = std::max(beta_ / 2.0, cfg_.min_penalty);
   return {{"LossBefore", loss_before}, {"LossAfter", loss_after},
           {"dLoss", loss_before - loss_after}, {"MeanKL", kl},
-          {"Penalty", used_beta}, {"PenaltyTries", static_cast<double>(tries + 1)}};
+          {"Penalty", used_beta}, {"PenaltyTries", static_cast<double>(tries)}};
 }
 
 }  // namespace lwrl

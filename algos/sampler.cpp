@@ -18,6 +18,8 @@ Batch Sampler::collect(GaussianPolicy& policy, at::Generator& gen, uint64_t epis
   b.obs = torch::empty(obs_shape);
   b.actions = torch::empty({static_cast<int64_t>(T) * N, A});
   b.log_probs = torch::empty({static_cast<int64_t>(T) * N});
+  b.means = torch::empty({static_cast<int64_t>(T) * N, A});
+  b.log_stds = torch::empty({static_cast<int64_t>(T) * N, A});
   b.rewards = torch::empty({static_cast<int64_t>(T) * N});
   b.steps = torch::empty({static_cast<int64_t>(T) * N});
   b.terminated.assign(static_cast<std::size_t>(T) * N, 0);
@@ -35,6 +37,8 @@ Batch Sampler::collect(GaussianPolicy& policy, at::Generator& gen, uint64_t epis
     const GaussianDist d = policy->dist(obs);
     const torch::Tensor a = policy->sample_rows(d, gen, first_slot_, total_slots_);
     b.actions.narrow(0, static_cast<int64_t>(t) * N, N).copy_(a);
+    b.means.narrow(0, static_cast<int64_t>(t) * N, N).copy_(d.mean);
+    b.log_stds.narrow(0, static_cast<int64_t>(t) * N, N).copy_(d.log_std);
     b.log_probs.narrow(0, static_cast<int64_t>(t) * N, N).copy_(GaussianPolicyImpl::log_prob(d, a));
     const torch::Tensor env_action = policy->to_env_action(a).contiguous();
     venv_.step({env_action.data_ptr<float>(), static_cast<std::size_t>(N * A)});

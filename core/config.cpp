@@ -275,6 +275,10 @@ void Config::check_unknown(const YAML::Node& n, const std::string& path) const {
 
 void Config::finish() const { check_unknown(node_, path_); }
 
+bool Config::overridden(const std::string& key) const {
+  return doc_->overridden.count(key_path(key)) > 0;
+}
+
 std::string Config::resolved_yaml() const {
   YAML::Emitter out;
   out << doc_->resolved;

@@ -63,6 +63,10 @@ class Config {
   // A subtree taken as it is (not validated here, e.g. passed on to another loader).
   YAML::Node raw(const std::string& key) const;
 
+  // Whether `key` of this section was given by a --set override.
+  bool overridden(const std::string& key) const;
+  // Marks `key` as deliberately not read: finish() does not report it, resolved() omits it.
+  void ignore(const std::string& key) const { mark(key); }
   // An InputError located at this section's key (or at `key` within it).
   [[noreturn]] void fail(const std::string& key, const std::string& message) const;
   // Throws InputError for the first key of the document that nothing read.

@@ -121,17 +121,13 @@ ProgressRow Trainer::iterate() {
   check_finite(batch.rewards, "a reward");
 
   const auto t1 = Clock::now();
-  if (exp_.policy.normalize_obs) update_normalizer(batch.obs);
-  UpdateData data;
-  data.obs = batch.obs;
-  data.actions = batch.actions;
-  data.shard = Shard::of_batch(*comm_, batch.T, batch.N, exp_.train.num_envs, first_slot_);
-  {
-    torch::NoGradGuard g;
-    GaussianDist d = policy_->dist(batch.obs);
-    data.old_dist = {d.mean.detach(), d.log_std.detach()};
-    data.old_log_probs = GaussianPolicyImpl::log_prob(data.old_dist, batch.actions);
-  }
+  // pi_old is the policy that acted: the distribution and log-probabilities recorded while
+  // sampling. The observation normaliser moves only after the update (as in CleanRL and SB3),
+  // so the PPO ratio and the TRPO/TNPG KL bound compare the new policy with that one.
+  const uint64_t update_seed = iteration_seed(exp_.seed ^ 0x9e3779b97f4a7c15ull, next_iteration_);
+  UpdateData data = update_data(
+      batch, Shard::of_batch(*comm_, batch.T, batch.N, exp_.train.num_envs, first_slot_),
+      update_seed);
   const Advantages adv = compute_advantages(policy_, *baseline_, batch, exp_.algo, data.shard);
   check_finite(adv.advantages, "an advantage");
   data.advantages = adv.advantages;
@@ -143,6 +139,7 @@ ProgressRow Trainer::iterate() {
   for (const auto& p : policy_->trainable_parameters())
     check_finite(p, "a policy parameter after the " + exp_.algo.name + " update");
   for (const auto& [k, v] : stats) check_finite(v, k);
+  if (exp_.policy.normalize_obs) update_normalizer(batch.obs);
   const double update_time = seconds_since(t1);
 
   const int64_t steps = batch.env_steps() * comm_->size();
@@ -177,6 +174,7 @@ ProgressRow Trainer::iterate() {
     row["EvalReturn"] = e.total_return;
     if (e.metrics.valid) row["EvalVHT"] = e.metrics.vht();
   }
+  last_batch_ = std::move(batch);
   return row;
 }
 

@@ -1,11 +1,11 @@
 #pragma once
-// The training loop (DESIGN.md "Data flow"):
-//   {Sampler collects a batch -> normaliser update -> advantages (GAE, baseline refit) ->
-//    algorithm update -> progress.csv row -> checkpoint}
+// The training loop (docs/architecture.md):
+//   {Sampler collects a batch (recording pi_old) -> advantages (GAE, baseline refit) ->
+//    algorithm update -> normaliser update -> progress.csv row -> checkpoint}
 // A NaN or Inf in the batch, the losses or the parameters stops the run with a message naming
 // what; the last good checkpoint stays on disk. Resuming restores policy, baseline, optimiser,
 // generator and iteration: it continues exactly as an uninterrupted run.
-// Distributed (issue 8): with a communicator of R ranks, each rank steps num_envs / R env slots
+// Distributed: with a communicator of R ranks, each rank steps num_envs / R env slots
 // with its own episode seeds; rank 0's state (fresh or resumed) is broadcast at the start,
 // every reduction of the update spans all ranks so that their parameters stay bit-identical,
 // and only rank 0 writes the run directory.
@@ -49,6 +49,8 @@ class Trainer {
   GaussianPolicy& policy() { return policy_; }
   const EnvSpec& spec() const { return venv_->spec(); }
   int iteration() const { return next_iteration_; }
+  // The batch of the last iteration (this rank's rows), as sampled.
+  const Batch& last_batch() const { return last_batch_; }
   static const std::vector<std::string>& progress_columns();
 
  private:
@@ -71,6 +73,7 @@ class Trainer {
   std::unique_ptr<Algorithm> algo_;
   std::unique_ptr<Sampler> sampler_;
   at::Generator gen_;
+  Batch last_batch_;
   std::unique_ptr<CsvWriter> progress_;
   int next_iteration_ = 0;
   int64_t env_steps_ = 0;

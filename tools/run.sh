@@ -7,8 +7,9 @@ here=$(cd "$(dirname "$0")/.." && pwd)
 cd "$here"
 bash tools/setup.sh
 BUILD_DIR=${LWRL_BUILD_DIR:-build}
-cmake -S . -B "$BUILD_DIR" -G Ninja -DCMAKE_BUILD_TYPE=Release >/dev/null
+# Configure once (Release); later builds regenerate by themselves when a CMakeLists changes.
+[[ -f "$BUILD_DIR/build.ninja" ]] || cmake -S . -B "$BUILD_DIR" -G Ninja -DCMAKE_BUILD_TYPE=Release >/dev/null
 cmake --build "$BUILD_DIR" -j"${LWRL_JOBS:-2}" --target lwrl
 exp=${1:-experiments/i210e/mwr.yaml}
 [[ $# -gt 0 ]] && shift
-exec "$BUILD_DIR/tools/lwrl" train "$exp" "$@"
+exec "$BUILD_DIR/tools/lwrl/lwrl" train "$exp" "$@"

@@ -20,7 +20,7 @@ TESTS=(
   test_fundamental_diagram test_riemann test_godunov
   test_bay_bridge test_painter test_pendulum
   test_scenario_yaml test_beats_import test_resolve
-  test_ctm test_freeway test_controllers
+  test_ctm test_ctm_inputs test_freeway test_controllers
   test_malformed_inputs
 )
 

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "core/error.hpp"
+#include "envs/scenario/validate.hpp"
 
 namespace lwrl {
 namespace {
@@ -29,28 +30,8 @@ void validate(const Scenario& s) {
   if (!(s.sim_dt_s > 0) || !std::isfinite(s.sim_dt_s))
     bad(s, "sim_dt_s must be a positive number, got " + std::to_string(s.sim_dt_s));
   for (std::size_t i = 0; i < s.cells.size(); ++i) {
-    const Cell& c = s.cells[i];
-    const std::string at = "cell " + std::to_string(i) + ": ";
-    if (!(c.length_m > 0) || !std::isfinite(c.length_m)) bad(s, at + "length_m must be positive");
-    if (!(c.lanes > 0) || !std::isfinite(c.lanes)) bad(s, at + "lanes must be positive");
-    if (!(c.capacity_vph_per_lane > 0) || !std::isfinite(c.capacity_vph_per_lane))
-      bad(s, at + "capacity must be positive");
-    if (!(c.free_flow_speed_kph > 0) || !std::isfinite(c.free_flow_speed_kph))
-      bad(s, at + "free-flow speed must be positive");
-    if (!(c.congestion_speed_kph > 0) || !std::isfinite(c.congestion_speed_kph))
-      bad(s, at + "congestion wave speed must be positive");
-    if (!(c.capacity_drop >= 0 && c.capacity_drop < 1))
-      bad(s, at + "capacity_drop must be in [0, 1)");
-    if (!std::isfinite(c.jam_density()) || c.jam_density() <= c.critical_density())
-      bad(s, at + "jam density " + std::to_string(c.jam_density()) +
-                 " veh/km/lane must be above the critical density " +
-                 std::to_string(c.critical_density()));
-    // With a given jam density the congested branch is w = C / (k_jam - k_c).
-    const double w_kph = c.capacity_vph_per_lane / (c.jam_density() - c.critical_density());
-    const double max_speed_mps = std::max(c.free_flow_speed_kph, w_kph) / 3.6;
-    if (s.sim_dt_s * max_speed_mps > c.length_m * (1 + 1e-12))
-      bad(s, at + "CFL condition violated: dt " + std::to_string(s.sim_dt_s) + " s > L/v = " +
-                 std::to_string(c.length_m / max_speed_mps) + " s");
+    const std::string problem = cell_problem(s.cells[i], s.sim_dt_s);
+    if (!problem.empty()) bad(s, "cell " + std::to_string(i) + ": " + problem);
   }
   if (!finite_non_negative(s.mainline_demand_vph))
     bad(s, "mainline demand must be finite, non-negative values with dt_s > 0");
@@ -84,7 +65,7 @@ Ctm::Ctm(const Scenario& s) {
   for (const Cell& c : s.cells) {
     const double L_km = c.length_m / 1000.0, h = dt_s_ / 3600.0;
     const double kc = c.critical_density(), kj = c.jam_density();
-    const double w_kph = c.capacity_vph_per_lane / (kj - kc);
+    const double w_kph = c.congestion_wave_kph();
     vf_frac_.push_back(c.free_flow_speed_kph * h / L_km);
     w_frac_.push_back(w_kph * h / L_km);
     cap_.push_back(c.capacity_vph_per_lane * c.lanes * h);
@@ -192,6 +173,10 @@ double Ctm::vehicles_in_queues() const {
 
 void Ctm::step(double t_s, span<const double> rate_vph) {
   const std::size_t N = n_.size(), R = queue_.size();
+  if (!rate_vph.empty() && rate_vph.size() != R)
+    throw InputError("Ctm::step: " + std::to_string(rate_vph.size()) +
+                     " metering rates for " + std::to_string(R) +
+                     " on-ramps (give one per on-ramp, in scenario order, or none)");
   const double h = dt_s_ / 3600.0;
   const double* n = n_.data();
   // Queue time is counted on the state at the start of the step (like the cells below).
@@ -213,7 +198,7 @@ void Ctm::step(double t_s, span<const double> rate_vph) {
     totals_.demand_veh += arrival;
     queue_[j] += arrival;
     double s = std::min(queue_[j], on_cap_[j]);
-    if (on_metered_[j] && j < rate_vph.size()) {
+    if (on_metered_[j] && !rate_vph.empty()) {
       const double r = rate_vph[j];
       if (!(r >= 0)) s = 0;  // negative (or NaN) rate: closed
       else if (r * h < s) s = r * h;

@@ -41,7 +41,8 @@ class Ctm {
   void reset();
   // Advances dt() seconds from time of day t_s. metering_rate_vph: one rate per on-ramp
   // (scenario order) or empty for no metering; +inf, or >= the ramp capacity, or an
-  // unmetered ramp = not metered. Negative rates count as 0.
+  // unmetered ramp = not metered. Negative rates count as 0. Any other number of rates is an
+  // InputError.
   void step(double t_s, span<const double> metering_rate_vph);
 
   // Sets vehicles per cell and per on-ramp queue (tests, warm starts); sizes must match.

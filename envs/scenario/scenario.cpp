@@ -20,6 +20,10 @@ double Cell::jam_density() const {
 
 double Cell::critical_density() const { return capacity_vph_per_lane / free_flow_speed_kph; }
 
+double Cell::congestion_wave_kph() const {
+  return capacity_vph_per_lane / (jam_density() - critical_density());
+}
+
 double Scenario::length_m() const {
   double l = 0;
   for (const auto& c : cells) l += c.length_m;

@@ -19,7 +19,10 @@ struct Profile {
   double at(double t_s) const;
 };
 
-// One mainline cell and its triangular fundamental diagram.
+// One mainline cell and its triangular fundamental diagram
+//   f(k) = min(vf k, C, w (k_jam - k)) per lane, k_c = C / vf, w = C / (k_jam - k_c).
+// Give the congested branch by its wave speed w (congestion_speed_kph) or by k_jam
+// (jam_density_vpkm_per_lane > 0); when both are given they must agree.
 struct Cell {
   double length_m = 200.0;
   double lanes = 1.0;
@@ -30,6 +33,9 @@ struct Cell {
   double capacity_drop = 0.0;              // fraction of capacity lost when congested
   double jam_density() const;              // veh/km/lane, resolved
   double critical_density() const;         // veh/km/lane, C / vf
+  // km/h: C / (k_jam - k_c), the one definition of the congested wave speed that the CTM
+  // and the CFL check use (equal to congestion_speed_kph for a triangular cell).
+  double congestion_wave_kph() const;
 };
 
 struct OnRamp {

@@ -32,15 +32,27 @@ std::string cell_problem(const Cell& c, double sim_dt_s) {
     return "jam density " + num(c.jam_density()) +
            " veh/km/lane is not above the critical density C/vf = " +
            num(c.critical_density()) + " veh/km/lane";
+  const double w_kph = c.congestion_wave_kph();
+  if (c.jam_density_vpkm_per_lane > 0 &&
+      std::abs(w_kph - c.congestion_speed_kph) > kWaveSpeedTolerance * w_kph)
+    return "jam_density_vpkm_per_lane " + num(c.jam_density_vpkm_per_lane) +
+           " and congestion_speed_kph " + num(c.congestion_speed_kph) +
+           " disagree: with capacity " + num(c.capacity_vph_per_lane) + " veh/h/lane and " +
+           "free-flow speed " + num(c.free_flow_speed_kph) +
+           " km/h the jam density gives a wave speed C / (k_jam - C/vf) = " + num(w_kph) +
+           " km/h (give one of the two, or values that agree)";
   if (!(c.capacity_drop >= 0 && c.capacity_drop < 1))
     return "capacity_drop must be a fraction in [0, 1), got " + num(c.capacity_drop);
-  // CFL of the CTM (REFERENCE.md item 2): a vehicle or a wave crosses at most one cell a step.
-  const double fast_kph = std::max(c.free_flow_speed_kph, c.congestion_speed_kph);
+  // CFL of the CTM (Daganzo 1994): neither a vehicle (vf) nor a congestion wave (w) crosses
+  // more than one cell in a step.
+  const double fast_kph = std::max(c.free_flow_speed_kph, w_kph);
   const double travel_m = fast_kph / 3.6 * sim_dt_s;
   if (travel_m > c.length_m * (1 + 1e-12))
-    return "CFL violated: at " + num(fast_kph) + " km/h a vehicle moves " + num(travel_m) +
-           " m in sim_dt_s = " + num(sim_dt_s) + " s, more than the cell length " +
-           num(c.length_m) + " m (use a smaller sim_dt_s or longer cells)";
+    return "CFL violated: at " + num(fast_kph) + " km/h a " +
+           (fast_kph == c.free_flow_speed_kph ? "vehicle" : "congestion wave") + " moves " +
+           num(travel_m) + " m in sim_dt_s = " + num(sim_dt_s) +
+           " s, more than the cell length " + num(c.length_m) +
+           " m (use a smaller sim_dt_s or longer cells)";
   return "";
 }
 

@@ -13,6 +13,9 @@ namespace lwrl {
 // Most cells a mainline may have: 20 000 km of 200 m cells. More is a unit mistake (a length
 // in mm, a cell length in km) and would exhaust memory before any simulation.
 constexpr int kMaxCells = 100000;
+// Relative difference allowed between a given congestion_speed_kph and the wave speed its
+// jam density implies (rounding in files).
+constexpr double kWaveSpeedTolerance = 1e-3;
 
 std::string cell_problem(const Cell& c, double sim_dt_s);
 // Every value of `p` finite and in [lo, hi]; `what` names the quantity ("demand", "split").

@@ -30,6 +30,15 @@ Cell read_fd(const Config& c, const Cell& d) {
       c.get<double>("congestion_speed_kph", d.congestion_speed_kph, positive());
   x.jam_density_vpkm_per_lane =
       c.get<double>("jam_density_vpkm_per_lane", d.jam_density_vpkm_per_lane, non_negative());
+  // A jam density without a wave speed of its own defines the wave speed; both given must agree.
+  if (x.jam_density_vpkm_per_lane > 0 && x.jam_density() > x.critical_density()) {
+    const double w = x.congestion_wave_kph();
+    if (!c.has("congestion_speed_kph")) x.congestion_speed_kph = w;
+    else if (std::abs(w - x.congestion_speed_kph) > kWaveSpeedTolerance * w)
+      c.fail("congestion_speed_kph",
+             "disagrees with jam_density_vpkm_per_lane: the jam density gives a wave speed C / "
+             "(k_jam - C/vf) = " + std::to_string(w) + " km/h; give one of the two");
+  }
   Range drop = between(0, 1);
   drop.hi_open = true;
   x.capacity_drop = c.get<double>("capacity_drop", d.capacity_drop, drop);

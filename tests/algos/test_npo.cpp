@@ -1,6 +1,11 @@
 // NPO (TRPO, TNPG): the Fisher-vector product equals the explicit Hessian of the mean KL on a
-// tiny network; a TRPO step respects the KL bound and does not worsen the surrogate.
+// tiny network; a TRPO step respects the KL bound and does not worsen the surrogate; a step
+// that fails the line search is rejected (garage's rule, which TNPG follows); the subsampled
+// Fisher-vector products use every k-th row.
 #include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
 
 #include "algos/flat_params.hpp"
 #include "algos/npo.hpp"
@@ -65,17 +70,125 @@ TEST(Trpo, StepStaysWithinKlBoundAndImprovesSurrogate) {
   }
 }
 
+namespace {
+// Advantages of one sign: the surrogate -mean(r A) rewards raising the likelihood of every
+// sampled action, so a natural step of a huge KL length (step_size 1e4) shrinks the std until
+// most samples are improbable: a real step that makes the surrogate worse (or not finite).
+UpdateData overshooting_batch(GaussianPolicy& policy) {
+  UpdateData d = tiny_batch(policy);
+  d.advantages = torch::ones_like(d.advantages);
+  return d;
+}
+AlgoConfig one_natural_step(const std::string& name) {
+  AlgoConfig cfg;
+  cfg.name = name;
+  cfg.step_size = 1e4;
+  cfg.max_backtracks = 1;
+  return cfg;
+}
+}  // namespace
+
 TEST(Trpo, RejectedStepRestoresTheOldParameters) {
   torch::set_num_threads(1);
   const EnvSpec spec = tiny_spec(2, 1);
   GaussianPolicy policy = tiny_policy(spec);
-  UpdateData d = tiny_batch(policy);
-  d.advantages = torch::zeros_like(d.advantages);  // nothing to improve: every step is rejected
-  AlgoConfig cfg;
-  cfg.name = "trpo";
-  Npo trpo(cfg);
+  const UpdateData d = overshooting_batch(policy);
+  Npo trpo(one_natural_step("trpo"));
   const torch::Tensor theta0 = get_flat_params(policy->trainable_parameters());
   const UpdateStats s = trpo.update(policy, d);
+  EXPECT_GT(s.at("InitialStepSize"), 0.0);  // a step was computed and tried
+  EXPECT_EQ(s.at("StepAccepted"), 0.0);
+  EXPECT_EQ(s.at("LossAfter"), s.at("LossBefore"));
+  EXPECT_TRUE(torch::equal(theta0, get_flat_params(policy->trainable_parameters())));
+  // The same step taken without the test really makes the surrogate worse: the rejection
+  // above was needed.
+  GaussianPolicy taken = tiny_policy(spec);
+  AlgoConfig cfg = one_natural_step("trpo");
+  cfg.accept_violation = true;
+  Npo keep(cfg);
+  const UpdateStats k = keep.update(taken, d);
+  EXPECT_FALSE(torch::equal(theta0, get_flat_params(taken->trainable_parameters())));
+  EXPECT_TRUE(!std::isfinite(k.at("LossAfter")) || k.at("LossAfter") >= k.at("LossBefore"))
+      << k.at("LossAfter") << " vs " << k.at("LossBefore");
+}
+
+// TNPG as garage defines it: one natural step (max_backtracks 1), kept only when it improves
+// the surrogate within the KL bound; accept_violation keeps a finite failing step.
+TEST(Tnpg, FollowsGarageOneStepKeptOnlyWhenItImproves) {
+  torch::set_num_threads(1);
+  const EnvSpec spec = tiny_spec(2, 1);
+  const Config c = Config::from_string("algo:\n  name: tnpg\n  step_size: 10000\n", "t.yaml");
+  const AlgoConfig tnpg_cfg = AlgoConfig::read(c.section("algo"));
+  ASSERT_EQ(tnpg_cfg.max_backtracks, 1);
+  GaussianPolicy policy = tiny_policy(spec);
+  const torch::Tensor theta0 = get_flat_params(policy->trainable_parameters());
+  Npo tnpg(tnpg_cfg);
+  const UpdateStats s = tnpg.update(policy, overshooting_batch(policy));
   EXPECT_EQ(s.at("StepAccepted"), 0.0);
   EXPECT_TRUE(torch::equal(theta0, get_flat_params(policy->trainable_parameters())));
+  // A small natural step improves and is kept.
+  GaussianPolicy p2 = tiny_policy(spec);
+  AlgoConfig small = tnpg_cfg;
+  small.step_size = 1e-3;
+  Npo tnpg2(small);
+  const UpdateStats s2 = tnpg2.update(p2, tiny_batch(p2));
+  EXPECT_EQ(s2.at("StepAccepted"), 1.0);
+  EXPECT_LT(s2.at("LossAfter"), s2.at("LossBefore"));
+}
+
+TEST(Npo, NonFiniteStepIsRejectedEvenWithAcceptViolation) {
+  torch::set_num_threads(1);
+  const EnvSpec spec = tiny_spec(2, 1);
+  GaussianPolicy policy = tiny_policy(spec);
+  AlgoConfig cfg = one_natural_step("tnpg");
+  cfg.step_size = std::numeric_limits<double>::infinity();  // a step to infinite parameters
+  cfg.accept_violation = true;
+  Npo npo(cfg);
+  const torch::Tensor theta0 = get_flat_params(policy->trainable_parameters());
+  const UpdateStats s = npo.update(policy, overshooting_batch(policy));
+  EXPECT_EQ(s.at("StepAccepted"), 0.0);
+  EXPECT_TRUE(std::isfinite(s.at("LossAfter")));
+  EXPECT_TRUE(torch::equal(theta0, get_flat_params(policy->trainable_parameters())));
+}
+
+// Fisher-vector products on every k-th sample (rllab's subsample_factor): the natural step is
+// H_k^-1 g with H_k the explicit Hessian of the mean KL over rows 0, k, 2k, ... and its length
+// sqrt(2 delta / x^T H_k x).
+TEST(Npo, FvpSubsampleUsesEveryKthSample) {
+  torch::set_num_threads(1);
+  const EnvSpec spec = tiny_spec(2, 1);
+  const double delta = 0.01, damping = 1e-3;
+  auto step_length = [&](int k) {
+    GaussianPolicy policy = tiny_policy(spec, {3});
+    UpdateData d = tiny_batch(policy, 64);
+    std::vector<torch::Tensor> params;
+    for (const auto& p : policy->trainable_parameters()) params.push_back(p);
+    const int64_t n = get_flat_params(params).numel();
+    const torch::Tensor rows = torch::arange(0, d.obs.size(0), k);
+    const GaussianDist old_k{d.old_dist.mean.index_select(0, rows),
+                             d.old_dist.log_std.index_select(0, rows)};
+    const torch::Tensor kl = mean_kl(old_k, policy->dist(d.obs.index_select(0, rows)));
+    const torch::Tensor gk = flat_grad(kl, params, /*create_graph=*/true);
+    torch::Tensor H = torch::empty({n, n});
+    for (int64_t i = 0; i < n; ++i) H[i] = flat_grad(gk[i], params, false, true);
+    H = (H + damping * torch::eye(n)).to(torch::kFloat64);
+    const torch::Tensor g =
+        flat_grad(surrogate_loss(policy, policy->dist(d.obs), d, 0.0), params).to(torch::kFloat64);
+    const torch::Tensor x = torch::linalg_solve(H, g.unsqueeze(1)).squeeze(1);
+    const double expected = std::sqrt(2 * delta / x.dot(H.matmul(x)).item<double>());
+    AlgoConfig cfg;
+    cfg.name = "trpo";
+    cfg.step_size = delta;
+    cfg.cg_damping = damping;
+    cfg.cg_iters = static_cast<int>(4 * n);  // CG solves the small system exactly
+    cfg.fvp_subsample = k;
+    Npo npo(cfg);
+    const double got = npo.update(policy, d).at("InitialStepSize");
+    return std::make_pair(got, expected);
+  };
+  const auto [full, full_expected] = step_length(1);
+  const auto [sub, sub_expected] = step_length(4);
+  EXPECT_NEAR(full, full_expected, 1e-2 * full_expected);
+  EXPECT_NEAR(sub, sub_expected, 1e-2 * sub_expected);
+  EXPECT_GT(std::abs(sub_expected - full_expected), 0.05 * full_expected);  // k matters here
 }

@@ -1,7 +1,10 @@
-// PPO: the clipped loss and its gradient vanish outside the clip region as expected, and the
-// penalty variant keeps its KL within the bound.
+// PPO: the clipped loss and its gradient vanish outside the clip region as expected; one
+// PpoClip::update step equals Adam's first step on the clipped gradient of the standardised
+// minibatch, stops early on KL and draws its shuffles from the seed; the penalty variant keeps
+// its KL (computed here from the two parameter sets) within the bound.
 #include <gtest/gtest.h>
 
+#include "algos/flat_params.hpp"
 #include "algos/ppo_clip.hpp"
 #include "algos/ppo_penalty.hpp"
 #include "algo_fixtures.hpp"
@@ -40,6 +43,40 @@ TEST(PpoClipLoss, ValueMatchesTheDefinition) {
   EXPECT_NEAR(loss, -(1.2 - 0.8 + 2.2) / 3.0, 1e-6);
 }
 
+namespace {
+// KL(pi_theta0 || pi_theta1) on the batch, from the two parameter vectors.
+double kl_between(GaussianPolicy& policy, const torch::Tensor& theta0, const torch::Tensor& theta1,
+                  const torch::Tensor& obs) {
+  const auto params = policy->trainable_parameters();
+  const torch::Tensor keep = get_flat_params(params);
+  torch::NoGradGuard g;
+  set_flat_params(params, theta0);
+  const GaussianDist d0 = policy->dist(obs);
+  const GaussianDist p0{d0.mean.clone(), d0.log_std.clone()};
+  set_flat_params(params, theta1);
+  const double kl = GaussianPolicyImpl::kl(p0, policy->dist(obs)).mean().item<double>();
+  set_flat_params(params, keep);
+  return kl;
+}
+
+AlgoConfig ppo_clip_config() {
+  AlgoConfig cfg;
+  cfg.name = "ppo_clip";
+  cfg.learning_rate = 1e-2;
+  return cfg;
+}
+
+torch::Tensor params_after(const AlgoConfig& cfg, UpdateData d, UpdateStats* stats = nullptr) {
+  const EnvSpec spec = tiny_spec(2, 1);
+  GaussianPolicy policy = tiny_policy(spec);
+  if (!d.obs.defined()) d = tiny_batch(policy);
+  PpoClip ppo(cfg, policy);
+  const UpdateStats s = ppo.update(policy, d);
+  if (stats) *stats = s;
+  return get_flat_params(policy->trainable_parameters());
+}
+}  // namespace
+
 TEST(PpoPenalty, KeepsTheKlWithinTheBound) {
   torch::set_num_threads(1);
   const EnvSpec spec = tiny_spec(2, 1);
@@ -49,7 +86,123 @@ TEST(PpoPenalty, KeepsTheKlWithinTheBound) {
   cfg.name = "ppo_penalty";
   cfg.step_size = 0.01;
   PpoPenalty ppo(cfg);
+  const torch::Tensor theta0 = get_flat_params(policy->trainable_parameters());
   const UpdateStats s = ppo.update(policy, d);
-  EXPECT_LE(s.at("MeanKL"), 0.01);
+  const torch::Tensor theta1 = get_flat_params(policy->trainable_parameters());
+  const double kl = kl_between(policy, theta0, theta1, d.obs);
+  EXPECT_GT(kl, 0.0);  // the step was taken
+  EXPECT_LE(kl, 0.01);
+  EXPECT_NEAR(s.at("MeanKL"), kl, 1e-6);
   EXPECT_LT(s.at("LossAfter"), s.at("LossBefore"));
+}
+
+TEST(PpoPenalty, CountsTheTriesItMade) {
+  torch::set_num_threads(1);
+  const EnvSpec spec = tiny_spec(2, 1);
+  GaussianPolicy policy = tiny_policy(spec);
+  UpdateData d = tiny_batch(policy);
+  AlgoConfig cfg;
+  cfg.name = "ppo_penalty";
+  cfg.step_size = 1e-12;  // no penalty can keep the step inside: every try fails
+  cfg.initial_penalty = 1.0;
+  cfg.max_penalty = 1e6;
+  cfg.max_penalty_itr = 3;
+  PpoPenalty ppo(cfg);
+  const torch::Tensor theta0 = get_flat_params(policy->trainable_parameters());
+  const UpdateStats s = ppo.update(policy, d);
+  EXPECT_EQ(s.at("PenaltyTries"), 3.0);
+  EXPECT_EQ(s.at("Penalty"), 4.0);  // 1 -> 2 -> 4: doubled after each failed try but the last
+  EXPECT_TRUE(torch::equal(theta0, get_flat_params(policy->trainable_parameters())));
+  // One try that succeeds counts one.
+  GaussianPolicy p2 = tiny_policy(spec);
+  AlgoConfig ok = cfg;
+  ok.step_size = 0.05;
+  PpoPenalty ppo2(ok);
+  EXPECT_EQ(ppo2.update(p2, tiny_batch(p2)).at("PenaltyTries"), 1.0);
+}
+
+// One epoch of one minibatch is one Adam step from zero moments: theta - lr g / (|g| + eps)
+// per element, g the gradient of the clipped loss (ratio 1 at the start) on advantages
+// standardised over the minibatch, rescaled to norm max_grad_norm when it is longer.
+TEST(PpoClipUpdate, OneStepIsAdamOnTheClippedGradientOfStandardisedAdvantages) {
+  torch::set_num_threads(1);
+  for (double max_norm : {0.0, 1e-3}) {
+    AlgoConfig cfg = ppo_clip_config();
+    cfg.epochs = 1;
+    cfg.minibatches = 1;
+    cfg.max_grad_norm = max_norm;
+    const EnvSpec spec = tiny_spec(2, 1);
+    GaussianPolicy policy = tiny_policy(spec);
+    UpdateData d = tiny_batch(policy);
+    d.advantages = 3.0 * d.advantages + 2.0;  // the minibatch standardisation undoes this
+    const auto params = policy->trainable_parameters();
+    const torch::Tensor theta0 = get_flat_params(params);
+    const torch::Tensor adv = (d.advantages - d.advantages.mean()) / (d.advantages.std() + 1e-8);
+    const torch::Tensor loss =
+        -(torch::exp(GaussianPolicyImpl::log_prob(policy->dist(d.obs), d.actions) -
+                     d.old_log_probs) * adv).mean();
+    torch::Tensor g = flat_grad(loss, params);
+    if (max_norm > 0) {
+      ASSERT_GT(g.norm().item<double>(), max_norm);  // clipping is active
+      g = g * (max_norm / (g.norm().item<double>() + 1e-6));
+    }
+    const torch::Tensor expected = theta0 - cfg.learning_rate * g / (g.abs() + 1e-5);
+    PpoClip ppo(cfg, policy);
+    ppo.update(policy, d);
+    const torch::Tensor theta1 = get_flat_params(params);
+    EXPECT_LT((theta1 - expected).abs().max().item<double>(), 2e-5) << "max_norm " << max_norm;
+  }
+}
+
+TEST(PpoClipUpdate, MinibatchAdvantageNormalisationMakesTheStepInvariantToScale) {
+  torch::set_num_threads(1);
+  for (bool normalise : {true, false}) {
+    AlgoConfig cfg = ppo_clip_config();
+    cfg.epochs = 2;
+    cfg.minibatches = 4;
+    cfg.normalize_minibatch_advantages = normalise;
+    const EnvSpec spec = tiny_spec(2, 1);
+    GaussianPolicy p = tiny_policy(spec);
+    UpdateData d = tiny_batch(p);
+    d.seed = 5;
+    UpdateData scaled = d;
+    scaled.advantages = 10.0 * d.advantages + 1.0;
+    const double diff = (params_after(cfg, d) - params_after(cfg, scaled)).abs().max().item<double>();
+    if (normalise) EXPECT_LT(diff, 1e-5);
+    else EXPECT_GT(diff, 1e-4);
+  }
+}
+
+TEST(PpoClipUpdate, StopsTheEpochsOnceKlExceedsTheTarget) {
+  torch::set_num_threads(1);
+  AlgoConfig one = ppo_clip_config();
+  one.epochs = 1;
+  AlgoConfig stopped = ppo_clip_config();
+  stopped.epochs = 10;
+  stopped.target_kl = 1e-9;  // exceeded by the first epoch
+  AlgoConfig all = stopped;
+  all.target_kl = 0;
+  UpdateData d;  // the fixture batch, with the same seed for all three
+  UpdateStats s_stopped, s_all;
+  const torch::Tensor a = params_after(one, d), b = params_after(stopped, d, &s_stopped),
+                      c = params_after(all, d, &s_all);
+  EXPECT_EQ(s_stopped.at("Epochs"), 1.0);
+  EXPECT_EQ(s_all.at("Epochs"), 10.0);
+  EXPECT_TRUE(torch::equal(a, b));
+  EXPECT_FALSE(torch::equal(a, c));
+}
+
+TEST(PpoClipUpdate, MinibatchShufflesComeFromTheSeed) {
+  torch::set_num_threads(1);
+  AlgoConfig cfg = ppo_clip_config();
+  cfg.epochs = 2;
+  cfg.minibatches = 8;
+  const EnvSpec spec = tiny_spec(2, 1);
+  GaussianPolicy p = tiny_policy(spec);
+  UpdateData d = tiny_batch(p);
+  UpdateData d1 = d, d2 = d;
+  d1.seed = 1;
+  d2.seed = 2;
+  EXPECT_TRUE(torch::equal(params_after(cfg, d1), params_after(cfg, d1)));
+  EXPECT_FALSE(torch::equal(params_after(cfg, d1), params_after(cfg, d2)));
 }

@@ -6,3 +6,7 @@ set_tests_properties(test_plot PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120
 lwrl_test(test_cli SOURCES test_cli.cpp LIBS lwrl_scenario lwrl_core)
 target_compile_definitions(test_cli PRIVATE LWRL_BINARY="$<TARGET_FILE:lwrl>")
 add_dependencies(test_cli lwrl)
+
+# tools/run.sh end to end (configure, build the lwrl target, train one iteration).
+add_test(NAME test_run_sh COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_run_sh.sh ${CMAKE_BINARY_DIR})
+set_tests_properties(test_run_sh PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE)

@@ -1,7 +1,7 @@
 cmake_minimum_required(VERSION 3.20)
 project(lwrl LANGUAGES C CXX VERSION 0.1.0)
 
-# Options (DESIGN.md): MPI is built when found, tests and benchmarks can be switched off.
+# Options (docs/architecture.md): MPI is built when found, tests and benchmarks can be switched off.
 option(LWRL_BUILD_TESTS "Build the gtest suite" ON)
 option(LWRL_BUILD_BENCH "Build the Google Benchmark executables" ON)
 option(LWRL_BUILD_FUZZ "Build the libFuzzer targets in tools/fuzz (clang only)" OFF)

@@ -1,6 +1,6 @@
 #pragma once
 // Every algorithm setting with its default in one place (the experiment's `algo:` section).
-// Defaults are those of the reference implementations (REFERENCE.md item 6): rllab/garage for
+// Defaults are those of the reference implementations (docs/algorithms.md): rllab/garage for
 // VPG, TRPO, TNPG and the KL-penalty PPO; Stable-Baselines3/CleanRL for the clipped PPO.
 #include <string>
 

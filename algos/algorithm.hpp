@@ -43,7 +43,7 @@ class Algorithm {
 };
 
 // The importance-sampled surrogate loss  L = -mean(ratio A) - c_H mean(H) + regulariser
-// (REFERENCE.md item 6, NPO); ratio = exp(log pi(a|s) - log pi_old(a|s)).
+// (Schulman et al. 2015, eq. 14; docs/algorithms.md); ratio = exp(log pi(a|s) - log pi_old(a|s)).
 // In distributed training both return this rank's share (Shard::mean): data.shard.total of
 // the value is the batch's.
 torch::Tensor surrogate_loss(GaussianPolicy& policy, const GaussianDist& dist,

@@ -46,8 +46,8 @@ UpdateStats Npo::update(GaussianPolicy& policy, const UpdateData& data) {
   const double loss_before = shard.total(loss_before_t.item<double>());
   const torch::Tensor g = shard.total(flat_grad(loss_before_t, params));
 
-  // Fisher-vector products on every k-th sample of the batch (REFERENCE.md item 6: a known
-  // speed-up).
+  // Fisher-vector products on every k-th sample of the batch (a known speed-up,
+  // docs/algorithms.md).
   torch::Tensor fvp_obs = data.obs;
   GaussianDist fvp_old = data.old_dist;
   int64_t fvp_rows = shard.global_rows;

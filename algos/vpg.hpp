@@ -1,6 +1,6 @@
 #pragma once
 // Vanilla policy gradient (REINFORCE with a baseline, Williams 1992): one full-batch Adam step on
-// -mean(log pi(a|s) A) + regulariser (REFERENCE.md item 6).
+// -mean(log pi(a|s) A) + regulariser (docs/algorithms.md).
 #include "algos/algorithm.hpp"
 
 namespace lwrl {

@@ -1,5 +1,5 @@
 #pragma once
-// The environment interface (DESIGN.md): torch-free, and allocation-free in step(): the env
+// The environment interface (docs/architecture.md): torch-free, allocation-free in step(): the env
 // writes its observation into a buffer the caller owns.
 #include <cstdint>
 #include <functional>

@@ -1,5 +1,5 @@
 #pragma once
-// Traffic performance measures of an episode so far (REFERENCE.md items 1 and 5; paper Table).
+// Traffic performance measures of an episode so far (paper Table; docs/units.md).
 // US units as in the paper's table: vehicle-hours, vehicle-miles, miles per hour.
 namespace lwrl {
 

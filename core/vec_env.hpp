@@ -1,5 +1,5 @@
 #pragma once
-// N environments stepped together (DESIGN.md "VecEnv"): one contiguous observation batch
+// N environments stepped together (docs/architecture.md): one contiguous observation batch
 // [N x obs_size] (a tensor can view it without a copy), a small thread pool, auto-reset.
 // Env i starts its k-th episode with seed + i + k N, so runs are reproducible and the
 // results do not depend on the number of threads. In distributed training a rank's VecEnv

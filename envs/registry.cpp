@@ -23,8 +23,8 @@ std::string relative_to(const std::string& path, const std::string& base_dir) {
   return (fs::path(base_dir) / path).lexically_normal().string();
 }
 
-// "beats:NAME.xml" names a file of the shared BeATS scenarios: $LWRL_BEATS_DIR, else
-// <source>/../shared/data/beats (the files never ship with lwrl).
+// "beats:NAME.xml" names a file in the folder of BeATS scenario files: $LWRL_BEATS_DIR, else
+// the developers' copy beside the source tree (the files never ship with lwrl).
 std::string beats_file(const Config& env, const std::string& name) {
   std::vector<std::string> dirs;
   if (const char* d = std::getenv("LWRL_BEATS_DIR")) dirs.push_back(d);
@@ -34,8 +34,8 @@ std::string beats_file(const Config& env, const std::string& name) {
   for (const auto& d : dirs)
     if (fs::exists(fs::path(d) / name)) return (fs::path(d) / name).string();
   env.fail("scenario", "BeATS file " + name +
-                           " not found: set LWRL_BEATS_DIR to the folder of the shared BeATS "
-                           "scenarios");
+                           " not found: set LWRL_BEATS_DIR to the folder of BeATS scenario "
+                           "files");
 }
 
 EnvFactory freeway_factory(const Config& env, const std::string& base_dir) {

@@ -1,5 +1,5 @@
 #pragma once
-// The run directory of DESIGN.md: runs/<experiment>/<seed>/ with config.yaml, progress.csv,
+// Run directory (docs/architecture.md): runs/<experiment>/<seed>/ with config.yaml, progress.csv,
 // checkpoint.pt, policy.pt, eval.csv and figures.
 #include <cstdint>
 #include <string>

@@ -1,11 +1,11 @@
 #pragma once
-// The training loop (DESIGN.md "Data flow"):
+// The training loop (docs/architecture.md, "One training iteration"):
 //   {Sampler collects a batch -> normaliser update -> advantages (GAE, baseline refit) ->
 //    algorithm update -> progress.csv row -> checkpoint}
 // A NaN or Inf in the batch, the losses or the parameters stops the run with a message naming
 // what; the last good checkpoint stays on disk. Resuming restores policy, baseline, optimiser,
 // generator and iteration: it continues exactly as an uninterrupted run.
-// Distributed (issue 8): with a communicator of R ranks, each rank steps num_envs / R env slots
+// Distributed (docs/architecture.md): with R ranks, each rank steps num_envs / R env slots
 // with its own episode seeds; rank 0's state (fresh or resumed) is broadcast at the start,
 // every reduction of the update spans all ranks so that their parameters stay bit-identical,
 // and only rank 0 writes the run directory.

@@ -1,6 +1,6 @@
 #pragma once
 // Per-ramp last layer over the encoder features X at the controlled cells (paper, "Mutual Weight
-// Regularization"; REFERENCE.md item 1): y_j = <W_j, X[cell_j]> + b_j.
+// Regularization"; docs/algorithms.md): y_j = <W_j, X[cell_j]> + b_j.
 //   shared:      one (W, b) for every ramp (the paper's NoMWR)
 //   independent: one (W_j, b_j) per ramp
 //   mwr:         (W_j, b_j) per ramp plus a reference (W_0, b_0) not used for control, and

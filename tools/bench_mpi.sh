@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Distributed-training benchmark (issue 8; not a test): time per iteration and sampling
+# Distributed-training benchmark (docs/architecture.md; not a test): time per iteration and sampling
 # throughput of one experiment (default: the I-210 MWR experiment) with 1 and with N MPI ranks
 # on this machine, each rank with one env thread and one torch thread, plus one process with N
 # env threads (the other way to use N cores). Prints the mean over iterations 2.. (the first

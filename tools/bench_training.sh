@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Training benchmark (issue 6; not a test): trains every algorithm of an experiment family over
+# Training benchmark (not a test): trains every algorithm of an experiment family over
 # several seeds, prints the median final return, env steps per second and time per update, and
 # draws the learning curves of seed 0 on one figure.
 #   tools/bench_training.sh [pendulum|bay_bridge|painter|i210e|all] [seeds] [extra lwrl train args]

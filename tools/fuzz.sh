@@ -3,7 +3,7 @@
 # the given time, printing its executions and findings.
 #   tools/fuzz.sh [seconds-per-target] [target...]      (default 60 s, all targets)
 # Seed corpora are made at fuzz time in build-fuzz/corpus (never committed): the shared BeATS
-# XML files ($LWRL_BEATS_DIR, else ../shared/data/beats), the built-in i210e written by
+# XML files (the folder of BeATS scenario files, $LWRL_BEATS_DIR), the built-in i210e written by
 # write_scenario_yaml, the experiment YAMLs under experiments/, and small hand-written inputs.
 # Crash inputs land in build-fuzz/findings/<target>/; the exit status is 1 when any were found.
 set -euo pipefail

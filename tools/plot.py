@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Figures of an lwrl run directory (DESIGN.md "Run directory").
+"""Figures of an lwrl run directory (docs/architecture.md, "Run directory").
 
     plot.py RUN_DIR [--out DIR] [--start-hour 12] [--cell-length-m L] [--smooth-min 5]
     plot.py compare DIR1 DIR2 ... [--labels A B ...] [--out DIR]

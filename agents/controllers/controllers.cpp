@@ -1,4 +1,4 @@
-// NoRM, fixed-rate and ALINEA controllers (REFERENCE.md item 5).
+// NoRM, fixed-rate and ALINEA controllers (Papageorgiou et al. 1991; docs/units.md).
 #include "agents/controllers/controllers.hpp"
 
 #include <algorithm>

@@ -1,5 +1,5 @@
 #pragma once
-// Engineers' ramp-metering controllers for the Freeway env (REFERENCE.md item 5; paper section
+// Engineers' ramp-metering controllers for the Freeway env (Papageorgiou et al. 1991; paper section
 // "Optimal ramp metering control"): NoRM, a fixed rate, and ALINEA in the density form with
 // its parameters taken from the scenario, as the paper's expert ALINEA was calibrated.
 #include <memory>
@@ -43,7 +43,7 @@ struct AlineaOptions {
   static AlineaOptions read(const Config& section);
 };
 
-// ALINEA, density form (REFERENCE.md item 5):
+// ALINEA, density form (Papageorgiou et al. 1991, as BeATS implements it):
 //   r(k) = clamp(q_ramp(k) + K (k_target - k_down(k)), r_min, r_max)
 // with q_ramp the ramp's measured outflow (veh/h) over the last simulation step, k in veh/mi
 // over all lanes of the measured cell, and a queue override to r_max.

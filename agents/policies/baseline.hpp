@@ -1,5 +1,5 @@
 #pragma once
-// State-value baselines for advantage estimates (REFERENCE.md item 6): rllab's linear feature
+// State-value baselines for advantage estimates (docs/algorithms.md): rllab's linear feature
 // baseline (ridge regression), a value network (MLP or conv encoder), or zero.
 #include <torch/torch.h>
 

@@ -1,6 +1,6 @@
 #pragma once
 // TorchScript export of a trained GaussianPolicy (normalisation included) to `policy.pt`, and a
-// Controller that runs such a file with no training code involved (DESIGN.md, run directory).
+// Controller that runs such a file with no training code involved (docs/architecture.md).
 // The exported module's forward(obs [B, obs_shape...]) returns the deterministic action [B, A]
 // in the env's units, clipped to the action box; it also carries the attributes
 // `obs_shape` (int list), `act_size` (int) and `lwrl_policy_version` (int).

@@ -1,6 +1,6 @@
 #pragma once
 // Diagonal Gaussian policy pi(a|s) = N(mu_theta(s), diag(exp(2 log_std))) (paper, "Neural
-// Networks for parametrized stochastic policies"; REFERENCE.md item 6: tanh MLP, state-
+// Networks for parametrized stochastic policies"; docs/algorithms.md: tanh MLP, state-
 // independent log-std initialised from the config). LibTorch 1.13 has no torch::distributions:
 // log-prob, entropy and KL are written out here.
 #include <torch/torch.h>

@@ -1,6 +1,6 @@
 #pragma once
 // The experiment's `policy:` section (paper, "Neural Networks for parametrized stochastic
-// policies" and "Mutual Weight Regularization"; REFERENCE.md items 1 and 6).
+// policies" and "Mutual Weight Regularization"; docs/algorithms.md).
 #include <string>
 #include <vector>
 

@@ -1,5 +1,5 @@
 #pragma once
-// The communicator of distributed training (REFERENCE.md item 7; the pattern of OpenAI
+// The communicator of distributed training (docs/architecture.md; the pattern of OpenAI
 // baselines' trpo_mpi / MpiAdam): every rank samples its share of the batch, and sums of
 // gradients, Fisher-vector products and statistics make every rank take the same step.
 // Two implementations: a single process (always built) and MPI_COMM_WORLD through the MPI C

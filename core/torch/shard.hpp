@@ -1,5 +1,5 @@
 #pragma once
-// A rank's share of an iteration's batch (distributed training, issue 8). The global batch is
+// A rank's share of an iteration's batch (docs/architecture.md, distributed). The global batch is
 // time-major, row t N + j for env slot j of N; rank r steps the slots [r n, (r + 1) n) with
 // n = N / ranks and holds them as local rows t n + i. A mean over global rows is computed as
 // sum(rows held here) / (global count) on each rank and summed over the ranks, value and

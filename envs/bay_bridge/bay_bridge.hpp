@@ -1,5 +1,5 @@
 #pragma once
-// Bay Bridge outflow tracking (paper section IV-A; REFERENCE.md item 1): I-80 W, 5 mi, 20
+// Bay Bridge outflow tracking (paper section IV-A, "Highway outflow control"): I-80 W, 5 mi, 20
 // Godunov cells, metered at the toll plaza. Vehicles arrive into a queue upstream of the meter
 // at a sinusoidal rate plus noise; the action is the admitted inflow rate (veh/h), bounded by
 // what is queued and by the first cell's supply. Observation: time / horizon in [0, 1]

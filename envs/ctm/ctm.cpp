@@ -1,4 +1,4 @@
-// Cell Transmission Model step (REFERENCE.md item 3; Daganzo's CTM with BeATS' proportional
+// Cell Transmission Model step (docs/ctm.md; Daganzo's CTM with BeATS' proportional
 // node model). Units inside: vehicles and vehicles per step.
 #include "envs/ctm/ctm.hpp"
 

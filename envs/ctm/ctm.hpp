@@ -1,6 +1,6 @@
 #pragma once
-// Cell Transmission Model of a freeway corridor as BeATS / OTM implement it (REFERENCE.md
-// item 3): per-cell sending min(vf n, F) (F lowered by the capacity drop when the cell is
+// Cell Transmission Model of a freeway corridor as BeATS / OTM implement it (docs/ctm.md;
+// Daganzo 1995): per-cell sending min(vf n, F) (F lowered by the capacity drop when the cell is
 // congested) and receiving min(w (n_jam - n), F); at every node the "proportional" model
 // (each input's demand divided by the largest max(demand_out / supply_out, 1) over the outputs
 // it feeds); on-ramps are queues that take their whole demand and whose outflow the meter

@@ -1,4 +1,4 @@
-// Freeway ramp-metering env (paper section "Optimal ramp metering control"; REFERENCE.md item 1).
+// Freeway ramp-metering env (paper section "Optimal ramp metering control").
 #include "envs/freeway/freeway.hpp"
 
 #include <algorithm>

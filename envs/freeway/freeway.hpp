@@ -1,5 +1,5 @@
 #pragma once
-// The ramp-metering environment of the paper's I-210 experiment (REFERENCE.md item 1) on the
+// The ramp-metering environment of the paper's I-210 experiment (paper section IV-B) on the
 // CTM (envs/ctm): observation [cells x 3] = (vehicles / jam vehicles of the cell; 1 if the cell
 // has an off-ramp; log(1 + queue) of the cell's on-ramps, 0 without), action = one metering
 // rate (veh/h) per metered on-ramp in [r_min, r_max], a decision every 32 s, a 4 h episode from

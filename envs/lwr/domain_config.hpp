@@ -9,7 +9,7 @@ namespace lwrl::lwr {
 
 // Fields: length_mi, cells, decision_dt_s, substeps (Godunov steps per decision), horizon
 // (decisions per episode), road (section `road:`); the struct's values are the defaults.
-// The CFL condition (REFERENCE.md item 2) is checked for the fastest road the spreads allow.
+// The CFL condition dt <= dx / max |F'| is checked for the fastest road the spreads allow.
 template <class EnvConfig>
 void read_domain(const Config& env, EnvConfig& c, int min_cells) {
   c.length_mi = env.get<double>("length_mi", c.length_mi, positive());

@@ -1,5 +1,5 @@
 #pragma once
-// Fundamental diagrams F(rho) of the LWR model (REFERENCE.md item 2; paper appendix A):
+// Fundamental diagrams F(rho) of the LWR model (paper appendix A; LeVeque 2002, ch. 11):
 // Greenshields, triangular and a smooth concave "generalised Greenshields" one, each optionally
 // capped at a capacity (a flat top, which is how accidents lower the maximum flow).
 // Unit-agnostic: the envs use density in veh/mi (all lanes), flow in veh/h, speeds in mph.
@@ -33,7 +33,7 @@ class FundamentalDiagram {
   double dflux(double rho) const;          // F'(rho) (0 on a capacity plateau)
   double critical_density() const;         // smallest rho with F(rho) = capacity()
   double capacity() const;                 // max F
-  // Supply/demand form of the Godunov flux (REFERENCE.md item 2):
+  // Supply/demand form of the Godunov flux (Lebacque 1996; Daganzo 1994):
   // D(rho) = F(min(rho, rho_c)) (non-decreasing), S(rho) = F(max(rho, rho_c)) (non-increasing).
   double demand(double rho) const;
   double supply(double rho) const;
@@ -47,7 +47,7 @@ class FundamentalDiagram {
   double cap_ = std::numeric_limits<double>::infinity();
 };
 
-// Godunov flux G(l, r) = min(D(l), S(r)) for a concave F (REFERENCE.md item 2).
+// Godunov flux G(l, r) = min(D(l), S(r)) for a concave F (Lebacque 1996).
 inline double godunov_flux(const FundamentalDiagram& fd, double rho_l, double rho_r) {
   const double d = fd.demand(rho_l), s = fd.supply(rho_r);
   return d < s ? d : s;

@@ -17,7 +17,7 @@ void CellParams::assign(int cells, const FundamentalDiagram& fd, double cap) {
 }
 
 void check_cfl(double dt, double dx, double max_wave_speed, const char* units) {
-  // CFL (REFERENCE.md item 2): dt <= dx / max |F'|.
+  // CFL (Courant-Friedrichs-Lewy): dt <= dx / max |F'|.
   if (dt * max_wave_speed <= dx * (1.0 + 1e-12)) return;
   std::ostringstream os;
   os << "CFL condition violated: dt = " << dt << ", dx = " << dx

@@ -1,6 +1,6 @@
 #pragma once
 // Godunov scheme for the LWR model on a 1-D domain of `cells` cells with two ghost cells
-// (REFERENCE.md item 2; paper appendix A):
+// (paper appendix A; LeVeque 2002, ch. 12):
 //   rho_i^{n+1} = rho_i^n + dt/dx (f_{i-1/2} + r_i - q_i),   f = min(D(left), S(right)),
 // where the upstream ghost cell carries the inflow demand (the boundary action), the downstream
 // ghost cell a supply (infinite = free outflow, finite = a supply-limited exit), r_i is the

@@ -60,7 +60,7 @@ void RoadConfig::sample(Rng& rng, int cells, CellParams& out) const {
 
 void check_cfl(const Config& c, const std::string& key, double dt_s, double dx_mi,
                double max_speed_mph) {
-  // CFL (REFERENCE.md item 2): dt <= dx / max |F'|.
+  // CFL (Courant-Friedrichs-Lewy): dt <= dx / max |F'|.
   const double dt_h = dt_s / 3600.0;
   if (dt_h * max_speed_mph <= dx_mi * (1 + 1e-12)) return;
   std::ostringstream os;

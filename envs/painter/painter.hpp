@@ -1,5 +1,5 @@
 #pragma once
-// Interior-domain painter (paper section IV-A, "Inner domain control"; REFERENCE.md item 1):
+// Interior-domain painter (paper section IV-A, "Inner domain control"):
 // a Godunov LWR road with an on-ramp every `ramp_spacing` cells (one action each, the admitted
 // ramp inflow in veh/h) and off-ramps with split ratios; the policy must reproduce a target
 // density image rho*(t, x). Observation: densities / rho_jam per cell, then time / horizon.

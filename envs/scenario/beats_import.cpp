@@ -1,4 +1,4 @@
-// BeATS XML -> Scenario (REFERENCE.md items 3-4): the mainline is the chain of Freeway (and
+// BeATS XML -> Scenario (docs/ctm.md): the mainline is the chain of Freeway (and
 // Interconnect) links from its upstream end, re-gridded into cells (BeatsRegrid); each On-Ramp
 // merges into the cell downstream of its node, each Off-Ramp leaves the cell upstream of its
 // node; demands come from the ramp's own link or the Source link feeding it; unspecified split
@@ -18,7 +18,7 @@
 namespace lwrl {
 namespace {
 
-// BeATS defaults (REFERENCE.md item 3): vf 60 mph, w 20 mph, capacity 2400 veh/h/lane.
+// BeATS defaults (docs/ctm.md): vf 60 mph, w 20 mph, capacity 2400 veh/h/lane.
 constexpr double kDefaultCapacity_vph = 2400.0;
 constexpr double kDefaultFreeFlow_kph = 60 * 1.609344;
 constexpr double kDefaultCongestion_kph = 20 * 1.609344;
@@ -223,7 +223,7 @@ class Importer {
     return c * l.lanes;
   }
 
-  // Off-ramp split at `node` from the mainline link entering it (REFERENCE.md item 3: -1 values
+  // Off-ramp split at `node` from the mainline link entering it (docs/ctm.md: -1 values
   // are filled so that the known ones plus the filled ones sum to 1, shared equally among the
   // unknown outputs; known ones summing to more than 1 are an error, to less than 1 with
   // nothing to fill are normalised). Vehicle types are averaged.

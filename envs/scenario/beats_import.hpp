@@ -1,5 +1,5 @@
 #pragma once
-// Import of BeATS XML scenarios (REFERENCE.md item 4) into a Scenario, re-gridding the
+// Import of BeATS XML scenarios (envs/scenario/README.md) into a Scenario, re-gridding the
 // mainline into cells of about `cell_length_m`.
 #include <string>
 

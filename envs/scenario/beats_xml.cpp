@@ -1,4 +1,4 @@
-// Reading a BeATS XML scenario (REFERENCE.md item 4) with pugixml; units converted to the
+// Reading a BeATS XML scenario (envs/scenario/README.md) with pugixml; units converted to the
 // Scenario's: US = miles, mph, veh/h; SI = metres, m/s, veh/s.
 #include "envs/scenario/beats_xml.hpp"
 

@@ -1,5 +1,5 @@
 #pragma once
-// The parts of a BeATS XML scenario that make a freeway corridor (REFERENCE.md item 4), read
+// The parts of a BeATS XML scenario that make a freeway corridor (envs/scenario/README.md), read
 // into plain data in Scenario units: lengths in m, speeds km/h, flows veh/h (per lane for
 // capacities), densities veh/km/lane, times s. import_beats (beats_import.cpp) builds the
 // corridor from it. Every error is an InputError "file:line: <element>: what is wrong".

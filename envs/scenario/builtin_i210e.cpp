@@ -4,7 +4,7 @@
 //  1. Mainline: 167 cells of 200 m (33.4 km). Lanes by segment (5 to 8, with lane drops), per
 //     cell capacity 1950-2100 veh/h/lane (smoothed noise), free-flow speed 65 mph +- 2,
 //     congestion wave speed 19 mph +- 1 (triangular diagram, jam density C/vf + C/w), and a
-//     capacity drop of 8 % on every cell (REFERENCE.md item 3: BeATS' capacity_drop).
+//     capacity drop of 8 % on every cell (docs/ctm.md: BeATS' capacity_drop).
 //  2. Three recurrent bottlenecks (kBottlenecks): a merge cell of 1950 veh/h/lane followed by a
 //     4-cell stretch of 1900 veh/h/lane (a grade / weaving section). Once the merge cell
 //     congests it discharges 0.92 x 1950 = 1794 veh/h/lane, below the stretch's 1900: the

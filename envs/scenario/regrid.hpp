@@ -1,5 +1,5 @@
 #pragma once
-// Re-gridding of a uniform link into CTM cells (issue 4): round(length / target) cells of
+// Re-gridding of a uniform link into CTM cells (docs/ctm.md): round(length / target) cells of
 // equal length, at least one, each keeping the link's lanes and fundamental diagram.
 #include <vector>
 

@@ -1,5 +1,5 @@
 #pragma once
-// A freeway corridor for the Cell Transmission Model (REFERENCE.md items 3-4): a mainline of
+// A freeway corridor for the Cell Transmission Model (docs/ctm.md): a mainline of
 // cells, on-ramps that merge into a cell, off-ramps that diverge from a cell, and piecewise
 // constant demand and split-ratio profiles. Plain data: the YAML loader, the BeATS importer and
 // the built-in i210e scenario produce it; envs/ctm simulates it.

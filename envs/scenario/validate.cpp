@@ -34,7 +34,7 @@ std::string cell_problem(const Cell& c, double sim_dt_s) {
            num(c.critical_density()) + " veh/km/lane";
   if (!(c.capacity_drop >= 0 && c.capacity_drop < 1))
     return "capacity_drop must be a fraction in [0, 1), got " + num(c.capacity_drop);
-  // CFL of the CTM (REFERENCE.md item 2): a vehicle or a wave crosses at most one cell a step.
+  // CFL of the CTM (docs/ctm.md): a vehicle or a wave crosses at most one cell a step.
   const double fast_kph = std::max(c.free_flow_speed_kph, c.congestion_speed_kph);
   const double travel_m = fast_kph / 3.6 * sim_dt_s;
   if (travel_m > c.length_m * (1 + 1e-12))

@@ -1,5 +1,5 @@
 #pragma once
-// Physical sense of a corridor (REFERENCE.md items 2-3): positive lengths, lanes, capacities
+// Physical sense of a corridor (docs/ctm.md): positive lengths, lanes, capacities
 // and speeds, jam density above critical, capacity drop in [0, 1), CFL for the CTM step
 // (vf dt <= L and w dt <= L), demands finite and non-negative, splits in [0, 1]. Each check
 // returns "" when fine, else a sentence saying what is wrong; the YAML loader and the BeATS

@@ -7,7 +7,7 @@ name: beats210e_mwr
 seed: 0
 env:
   type: freeway
-  scenario: beats:210E_generated.xml   # $LWRL_BEATS_DIR or ../shared/data/beats
+  scenario: beats:210E_generated.xml   # in $LWRL_BEATS_DIR, the folder of BeATS scenario files
   reward: outflow_minus_vht   # vehicles out minus vehicle-hours spent, per 32 s
   demand_noise: 0.0           # train on the deterministic day ...
 policy:

@@ -1,4 +1,4 @@
-# Distributed training (issue 8). Each gtest program runs in one process (every collective is
+# Distributed training. Each gtest program runs in one process (every collective is
 # the identity) and, when lwrl was built with MPI, again under `mpiexec -n 2`.
 function(lwrl_dist_test name)
   cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})

@@ -1,5 +1,5 @@
 // Baseline fits on a rank's share of the batch against the fit of one process on all rows
-// (issue 8): the linear feature baseline (summed normal equations) and the value network
+// (docs/architecture.md): the linear feature baseline (summed normal equations) and the value net
 // (minibatches of the global rows, gradients summed over the ranks) predict the same values.
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-// Distributed training against one process (issue 8). Under mpiexec -n R every rank trains
+// Distributed training against one process. Under mpiexec -n R every rank trains
 // with batch B / R and also, by itself, the single-process run with batch B:
 //   - the first update is the same (same episodes; to float rounding),
 //   - after 3 iterations the parameters are bit-identical on all ranks,

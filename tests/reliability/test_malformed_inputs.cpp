@@ -1,4 +1,4 @@
-// Malformed inputs across every torch-free input path (issue 9): experiment-like YAML through
+// Malformed inputs across every torch-free input path: experiment-like YAML through
 // lwrl::Config (and --set overrides), scenario YAML, BeATS XML, CSV profiles, PGM / CSV target
 // images, and the bay_bridge / painter / freeway env sections. Each row is written to a scratch
 // folder from the string literals below and loaded; it must fail with an lwrl::InputError whose

@@ -1,4 +1,4 @@
-# libFuzzer targets for the torch-free input paths (issue 9): YAML configs and env sections,
+# libFuzzer targets for the torch-free inputs (docs/architecture.md): YAML configs and env sections,
 # scenario YAML, BeATS XML, target images (PGM / CSV). Needs clang (libclang-rt-14-dev).
 #
 # Standalone (what tools/fuzz.sh does):

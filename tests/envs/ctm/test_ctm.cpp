@@ -1,4 +1,4 @@
-// Ctm: hand-computed single-cell and merge steps (REFERENCE.md item 3), split ratios, queue
+// Ctm: hand-computed single-cell and merge steps (docs/ctm.md), split ratios, queue
 // bounds, capacity drop, spill-back, vehicle conservation over a day on i210e, input checks.
 #include <gtest/gtest.h>
 

@@ -1,5 +1,5 @@
 // Fundamental diagrams: F' against finite differences, the critical density maximises F, the
-// supply/demand Godunov flux against its definition min/max of F over [l, r] (REFERENCE.md 2).
+// supply/demand Godunov flux against its definition min/max of F over [l, r] (Lebacque 1996).
 #include <gtest/gtest.h>
 
 #include <algorithm>

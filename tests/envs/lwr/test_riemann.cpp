@@ -1,5 +1,5 @@
 // Riemann problems for the Godunov scheme against their analytic entropy solutions
-// (REFERENCE.md item 2): shocks at the Rankine-Hugoniot speed and rarefaction fans, for the
+// (LeVeque 2002, ch. 11): shocks at the Rankine-Hugoniot speed and rarefaction fans, for the
 // Greenshields and triangular diagrams; the L1 error must shrink under grid refinement.
 #include <gtest/gtest.h>
 

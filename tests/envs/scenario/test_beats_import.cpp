@@ -1,5 +1,5 @@
 // BeATS importer: the shared networks give the corridors read off their XML by hand (cell and
-// ramp counts, lengths, unit conversions, -1 split fill), 210E matches REFERENCE.md item 4, the
+// ramp counts, lengths, unit conversions, -1 split fill), 210E matches its published size, the
 // YAML form of an import loads back identical, and malformed files give their own message.
 #include <gtest/gtest.h>
 
@@ -23,7 +23,7 @@ namespace {
 
 constexpr double kMph_kph = 1.609344;
 
-// $LWRL_BEATS_DIR, else <source>/../shared/data/beats; empty when absent.
+// The folder of BeATS scenario files: $LWRL_BEATS_DIR, else the developers' copy; "" if absent.
 std::string beats_dir() {
   if (const char* d = std::getenv("LWRL_BEATS_DIR")) return d;
   const fs::path p = fs::path(LWRL_SOURCE_DIR) / ".." / "shared" / "data" / "beats";
@@ -33,8 +33,8 @@ std::string beats_dir() {
 #define REQUIRE_BEATS(file)                                                              \
   const std::string dir = beats_dir();                                                   \
   if (dir.empty() || !fs::exists(fs::path(dir) / file))                                  \
-    GTEST_SKIP() << "BeATS files not found: set LWRL_BEATS_DIR or put them in "          \
-                    "<source>/../shared/data/beats";                                     \
+    GTEST_SKIP() << "BeATS files not found: set LWRL_BEATS_DIR to the "                  \
+                    "folder of BeATS scenario files";                                     \
   const std::string path = (fs::path(dir) / file).string();
 
 BeatsImportOptions per_link() {
@@ -82,7 +82,7 @@ TEST(BeatsImport, I210eHasThePaperGridAndReferenceValues) {
   REQUIRE_BEATS("210E_generated.xml");
   const Scenario s = import_beats(path);
   ASSERT_EQ(s.cells.size(), 167u);
-  EXPECT_NEAR(s.length_m(), 20.63 * 1609.344, 10.0);  // 20.63 mi, REFERENCE.md item 4
+  EXPECT_NEAR(s.length_m(), 20.63 * 1609.344, 10.0);  // 20.63 mi of freeway links
   EXPECT_EQ(s.on_ramps.size(), 29u);
   EXPECT_EQ(s.off_ramps.size(), 25u);
   double lanes_lo = 1e9, lanes_hi = 0, cap_lo = 1e9, cap_hi = 0;

@@ -15,14 +15,18 @@ function(lwrl_use_torch target)
   endif()
 endfunction()
 
-# A gtest executable per test file: lwrl_test(NAME SOURCES... LIBS ...)
+# A gtest executable per test file: lwrl_test(NAME SOURCES... LIBS ...). Its main
+# (tests/support/gtest_main.cpp) exits with LWRL_SKIP_CODE when a test called GTEST_SKIP()
+# and none failed: ctest then lists it as skipped, not passed.
+set(LWRL_SKIP_CODE 77)
 function(lwrl_test name)
   cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
-  target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE ${T_LIBS} lwrl_gtest_main GTest::gtest)
   lwrl_warnings(${name})
   target_compile_definitions(${name} PRIVATE
     LWRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   add_test(NAME ${name} COMMAND ${name})
-  set_tests_properties(${name} PROPERTIES ENVIRONMENT "LWRL_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+  set_tests_properties(${name} PROPERTIES ENVIRONMENT "LWRL_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
+                       SKIP_RETURN_CODE ${LWRL_SKIP_CODE})
 endfunction()

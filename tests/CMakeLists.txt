@@ -1,6 +1,9 @@
 # gtest suites, one executable per unit under test, mirroring the source folders.
+add_library(lwrl_gtest_main STATIC support/gtest_main.cpp)
+target_link_libraries(lwrl_gtest_main PUBLIC GTest::gtest)
+target_include_directories(lwrl_gtest_main PRIVATE ${PROJECT_SOURCE_DIR})
 foreach(d core envs/lwr envs/bay_bridge envs/painter envs/scenario envs/ctm envs/freeway
-          envs/pendulum agents/controllers agents/policies nets algos experiments tools
+          envs/pendulum envs/conformance agents/controllers agents/policies nets algos experiments tools
           reliability dist)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${d}/CMakeLists.txt)
     add_subdirectory(${d})

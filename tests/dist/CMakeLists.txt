@@ -1,5 +1,7 @@
-# Distributed training (issue 8). Each gtest program runs in one process (every collective is
-# the identity) and, when lwrl was built with MPI, again under `mpiexec -n 2`.
+# Distributed training. Each gtest program runs as one process, where every test runs on the
+# single-process communicator and on ThreadWorld's rank threads (tests/dist/ranks.hpp), and,
+# when lwrl was built with MPI, again under `mpiexec -n 2` on MPI_COMM_WORLD. A program whose
+# tests skipped exits with LWRL_SKIP_CODE (ctest: skipped).
 function(lwrl_dist_test name)
   cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${T_SOURCES} mpi_gtest_main.cpp)
@@ -7,10 +9,11 @@ function(lwrl_dist_test name)
   lwrl_warnings(${name})
   target_compile_definitions(${name} PRIVATE LWRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   add_test(NAME ${name} COMMAND ${name})
-  set_tests_properties(${name} PROPERTIES ENVIRONMENT "LWRL_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+  set_tests_properties(${name} PROPERTIES ENVIRONMENT "LWRL_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
+                       SKIP_RETURN_CODE ${LWRL_SKIP_CODE})
   if(LWRL_HAVE_MPI)
     add_test(NAME ${name}_mpi2 COMMAND ${LWRL_MPIEXEC_2} $<TARGET_FILE:${name}>)
-    set_tests_properties(${name}_mpi2 PROPERTIES TIMEOUT 300
+    set_tests_properties(${name}_mpi2 PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE ${LWRL_SKIP_CODE}
                          ENVIRONMENT "LWRL_SOURCE_DIR=${PROJECT_SOURCE_DIR};${LWRL_MPI_ENV}")
   endif()
 endfunction()

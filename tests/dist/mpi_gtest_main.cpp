@@ -1,15 +1,19 @@
 // gtest main for the distributed tests: MPI is initialised when an MPI launcher started the
-// program, and every rank returns the worst result of all ranks.
+// program, and every rank returns the worst result of all ranks (a failure anywhere fails
+// every rank; a skip anywhere, with no failure, is the skip code of gtest_exit.hpp).
 #include <gtest/gtest.h>
 
 #include "core/dist/communicator.hpp"
+#include "tests/support/gtest_exit.hpp"
 
 int main(int argc, char** argv) {
   lwrl::dist::Session mpi(&argc, &argv);
   ::testing::InitGoogleTest(&argc, argv);
+  lwrl::dist::Communicator& world = lwrl::dist::world();
   // An exception on one rank must end the job (mpiexec kills the others), not leave the other
   // ranks waiting in a collective of the failed test.
-  if (lwrl::dist::world().distributed()) GTEST_FLAG_SET(catch_exceptions, false);
+  if (world.distributed()) GTEST_FLAG_SET(catch_exceptions, false);
   const int failed = RUN_ALL_TESTS();
-  return static_cast<int>(lwrl::dist::world().max(failed));
+  return lwrl::testing::exit_code(world.max(failed != 0) > 0,
+                                  world.max(lwrl::testing::some_test_skipped()) > 0);
 }

@@ -1,10 +1,12 @@
-// Baseline fits on a rank's share of the batch against the fit of one process on all rows
-// (issue 8): the linear feature baseline (summed normal equations) and the value network
-// (minibatches of the global rows, gradients summed over the ranks) predict the same values.
+// Baseline fits on a rank's share of the batch against the fit of one process on all rows,
+// on one process, on 2 and 3 rank threads and, under mpiexec, on the MPI world: the linear
+// feature baseline (summed normal equations) and the value network (minibatches of the global
+// rows, gradients summed over the ranks) predict the same values.
 #include <gtest/gtest.h>
 
 #include "agents/policies/baseline.hpp"
 #include "core/torch/shard.hpp"
+#include "tests/dist/ranks.hpp"
 
 using namespace lwrl;
 
@@ -20,8 +22,7 @@ EnvSpec spec() {
   return s;
 }
 
-void expect_same_fit(const BaselineConfig& cfg, double tolerance) {
-  dist::Communicator& w = dist::world();
+void expect_same_fit(dist::Communicator& w, const BaselineConfig& cfg, double tolerance) {
   const int64_t n_total = kSlotsPerRank * w.size();
   const Shard shard = Shard::of_batch(w, kT, kSlotsPerRank, n_total, kSlotsPerRank * w.rank());
   // A known target: returns are a smooth function of observation and time plus noise.
@@ -49,7 +50,7 @@ void expect_same_fit(const BaselineConfig& cfg, double tolerance) {
 TEST(DistributedBaselineFit, LinearFeatureBaselineEqualsTheWholeBatchFit) {
   BaselineConfig cfg;
   cfg.type = "linear";
-  expect_same_fit(cfg, 1e-6);
+  lwrl::testing::on_every_world([&](dist::Communicator& w) { expect_same_fit(w, cfg, 1e-6); });
 }
 
 TEST(DistributedBaselineFit, ValueNetworkEqualsTheWholeBatchFit) {
@@ -58,5 +59,5 @@ TEST(DistributedBaselineFit, ValueNetworkEqualsTheWholeBatchFit) {
   cfg.hidden = {16};
   cfg.epochs = 3;
   cfg.minibatch_size = 24;  // minibatches straddle the ranks' rows unevenly
-  expect_same_fit(cfg, 1e-4);
+  lwrl::testing::on_every_world([&](dist::Communicator& w) { expect_same_fit(w, cfg, 1e-4); });
 }

@@ -1,16 +1,17 @@
-// Distributed training against one process (issue 8). Under mpiexec -n R every rank trains
-// with batch B / R and also, by itself, the single-process run with batch B:
+// Distributed training against one process. R ranks train with batch B / R each, and the
+// single-process run trains with batch B:
 //   - the first update is the same (same episodes; to float rounding),
 //   - after 3 iterations the parameters are bit-identical on all ranks,
 //   - only rank 0 writes the run directory.
-// Run as one process the comparisons are between two single-process runs (determinism only);
-// the distributed checks are those of the mpiexec run (test_distributed_training_mpi2).
+// The R ranks are 2 rank threads (ThreadWorld) in every test run and, under mpiexec -n 2
+// (test_distributed_training_mpi2), the 2 MPI processes.
 #include <gtest/gtest.h>
 
 #include <cstring>
 #include <filesystem>
 
 #include "experiments/trainer.hpp"
+#include "tests/dist/ranks.hpp"
 #include "tests/support/test_support.hpp"
 
 using namespace lwrl;
@@ -49,8 +50,13 @@ struct Case {
 
 class DistributedTraining : public ::testing::TestWithParam<Case> {};
 
+// Runs `check` on the MPI world when started by mpiexec, else on 2 rank threads.
+void on_ranks(const lwrl::testing::RankCheck& check) {
+  if (dist::world().distributed()) return check(dist::world());
+  lwrl::testing::on_rank_threads(2, check);
+}
+
 TEST_P(DistributedTraining, SameUpdateAsOneProcessAndIdenticalParametersOnEveryRank) {
-  dist::Communicator& world = dist::world();
   std::vector<std::string> sets = {"train.iterations=3", "train.num_envs=4",
                                    "train.env_threads=1", "train.eval_every=0",
                                    "train.log_timings=false"};
@@ -58,35 +64,40 @@ TEST_P(DistributedTraining, SameUpdateAsOneProcessAndIdenticalParametersOnEveryR
   const Experiment exp =
       Experiment::load(std::string(LWRL_SOURCE_DIR) + "/" + GetParam().file, sets);
   lwrl::testing::ScratchDir scratch("dist_training");
-  const Trace dist = train(exp, scratch.file("dist"), world);
   const Trace single = train(exp, scratch.file("single"), dist::local());
 
-  // The first update: N ranks with B / N rows each == one process with B rows.
-  ASSERT_TRUE(dist.after_first.defined() && single.after_first.defined());
-  const double step = (single.after_first - single.initial).abs().max().item<double>();
-  const double diff = (dist.after_first - single.after_first).abs().max().item<double>();
-  EXPECT_GT(step, 0.0) << "the update did not move the parameters";
-  EXPECT_LE(diff, GetParam().tolerance * step + 1e-7)
-      << "update " << step << ", difference " << diff;
-  EXPECT_NEAR(dist.rows[0].at("AverageReturn"), single.rows[0].at("AverageReturn"),
-              1e-5 * std::abs(single.rows[0].at("AverageReturn")));
-  EXPECT_EQ(dist.rows[0].at("NumTrajs"), single.rows[0].at("NumTrajs"));
-  EXPECT_EQ(dist.rows[0].at("EnvSteps"), single.rows[0].at("EnvSteps"));
-  EXPECT_NEAR(dist.rows[0].at("MeanKL"), single.rows[0].at("MeanKL"),
-              1e-3 * single.rows[0].at("MeanKL") + 1e-9);
+  on_ranks([&](dist::Communicator& world) {
+    // A folder per rank, so that "only rank 0 writes" is visible with rank threads too.
+    lwrl::testing::ScratchDir mine("dist_training_rank" + std::to_string(world.rank()));
+    const Trace dist = train(exp, mine.file("dist"), world);
 
-  // After 3 iterations: the same bits on every rank.
-  const torch::Tensor p = dist.final.to(torch::kFloat64).contiguous();
-  const std::vector<double> all = world.allgatherv(
-      span<const double>(p.data_ptr<double>(), static_cast<std::size_t>(p.numel())));
-  const std::size_t n = static_cast<std::size_t>(p.numel());
-  for (int r = 1; r < world.size(); ++r)
-    EXPECT_EQ(std::memcmp(all.data(), all.data() + r * n, n * sizeof(double)), 0)
-        << "rank " << r << "'s parameters differ from rank 0's";
+    // The first update: N ranks with B / N rows each == one process with B rows.
+    ASSERT_TRUE(dist.after_first.defined() && single.after_first.defined());
+    const double step = (single.after_first - single.initial).abs().max().item<double>();
+    const double diff = (dist.after_first - single.after_first).abs().max().item<double>();
+    EXPECT_GT(step, 0.0) << "the update did not move the parameters";
+    EXPECT_LE(diff, GetParam().tolerance * step + 1e-7)
+        << "update " << step << ", difference " << diff;
+    EXPECT_NEAR(dist.rows[0].at("AverageReturn"), single.rows[0].at("AverageReturn"),
+                1e-5 * std::abs(single.rows[0].at("AverageReturn")));
+    EXPECT_EQ(dist.rows[0].at("NumTrajs"), single.rows[0].at("NumTrajs"));
+    EXPECT_EQ(dist.rows[0].at("EnvSteps"), single.rows[0].at("EnvSteps"));
+    EXPECT_NEAR(dist.rows[0].at("MeanKL"), single.rows[0].at("MeanKL"),
+                1e-3 * single.rows[0].at("MeanKL") + 1e-9);
 
-  // Only rank 0 writes the run directory.
-  EXPECT_EQ(fs::exists(scratch.file("dist/progress.csv")), world.is_root());
-  EXPECT_EQ(fs::exists(scratch.file("dist/checkpoint.pt")), world.is_root());
+    // After 3 iterations: the same bits on every rank.
+    const torch::Tensor p = dist.final.to(torch::kFloat64).contiguous();
+    const std::vector<double> all = world.allgatherv(
+        span<const double>(p.data_ptr<double>(), static_cast<std::size_t>(p.numel())));
+    const std::size_t n = static_cast<std::size_t>(p.numel());
+    for (int r = 1; r < world.size(); ++r)
+      EXPECT_EQ(std::memcmp(all.data(), all.data() + r * n, n * sizeof(double)), 0)
+          << "rank " << r << "'s parameters differ from rank 0's";
+
+    // Only rank 0 writes the run directory.
+    EXPECT_EQ(fs::exists(mine.file("dist/progress.csv")), world.is_root());
+    EXPECT_EQ(fs::exists(mine.file("dist/checkpoint.pt")), world.is_root());
+  });
 }
 
 INSTANTIATE_TEST_SUITE_P(
@@ -115,16 +126,19 @@ INSTANTIATE_TEST_SUITE_P(
     });
 
 TEST(DistributedTraining, NumEnvsMustSplitEvenlyOverTheRanks) {
-  dist::Communicator& world = dist::world();
-  if (!world.distributed()) GTEST_SKIP() << "one process: every num_envs splits";
-  const Experiment exp =
-      Experiment::load(std::string(LWRL_SOURCE_DIR) + "/experiments/bay_bridge/vpg.yaml",
-                       {"train.num_envs=" + std::to_string(world.size() + 1)});
-  lwrl::testing::ScratchDir scratch("dist_split");
-  const std::string msg = lwrl::testing::input_error_of(
-      [&] { Trainer t(exp, RunDir{scratch.file("run")}, false, world); });
-  EXPECT_NE(msg.find("train.num_envs"), std::string::npos) << msg;
-  EXPECT_NE(msg.find("multiple of the " + std::to_string(world.size())), std::string::npos) << msg;
+  const auto check = [](dist::Communicator& world) {
+    const Experiment exp =
+        Experiment::load(std::string(LWRL_SOURCE_DIR) + "/experiments/bay_bridge/vpg.yaml",
+                         {"train.num_envs=" + std::to_string(world.size() + 1)});
+    lwrl::testing::ScratchDir scratch("dist_split_rank" + std::to_string(world.rank()));
+    const std::string msg = lwrl::testing::input_error_of(
+        [&] { Trainer t(exp, RunDir{scratch.file("run")}, false, world); });
+    EXPECT_NE(msg.find("train.num_envs"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("multiple of the " + std::to_string(world.size())), std::string::npos)
+        << msg;
+  };
+  if (dist::world().distributed()) return check(dist::world());
+  lwrl::testing::on_rank_threads(3, check);
 }
 
 }  // namespace

@@ -2,6 +2,7 @@
 // Shared helpers of the test files.
 #include <unistd.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <functional>
 #include <string>
@@ -22,6 +23,22 @@ inline std::string input_error_of(const std::function<void()>& f) {
 }
 
 // A scratch folder under the system temp dir, removed with everything in it on destruction.
+// The path of a BeATS scenario file (never part of lwrl): in $LWRL_BEATS_DIR when it is set
+// (and only there, so that pointing it at an empty folder runs the suite without the data),
+// else in <source>/../shared/data/beats; empty when absent.
+inline std::string beats_file(const std::string& name) {
+  std::filesystem::path dir;
+  if (const char* d = std::getenv("LWRL_BEATS_DIR")) {
+    dir = d;
+  } else {
+#ifdef LWRL_SOURCE_DIR
+    dir = std::filesystem::path(LWRL_SOURCE_DIR) / ".." / "shared" / "data" / "beats";
+#endif
+  }
+  const std::filesystem::path p = dir / name;
+  return !dir.empty() && std::filesystem::is_regular_file(p) ? p.lexically_normal().string() : "";
+}
+
 struct ScratchDir {
   std::filesystem::path path;
   explicit ScratchDir(const std::string& name)

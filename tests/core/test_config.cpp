@@ -1,4 +1,7 @@
-// Config: each kind of bad input gives an error naming file, line and key path.
+// Config: each kind of bad input gives an error naming file, line and key path. The schema
+// below is the test's own (a few keys of each kind, read with Config's real getters); the
+// project's readers (experiment, env, policy, baseline, train and eval sections) are tested on
+// the real experiment files in tests/experiments/test_section_readers.cpp.
 #include <gtest/gtest.h>
 
 #include "tests/support/test_support.hpp"
@@ -10,14 +13,14 @@ using namespace lwrl;
 namespace {
 using lwrl::testing::input_error_of;
 
-struct AlgoConfig {
+struct Schema {
   double step_size;
   int iterations;
   std::string name;
   std::vector<int> hidden;
   bool normalize;
-  static AlgoConfig read(const Config& c) {
-    AlgoConfig a;
+  static Schema read(const Config& c) {
+    Schema a;
     a.step_size = c.require<double>("step_size", positive());
     a.iterations = c.get<int>("iterations", 10, at_least(1));
     a.name = c.choice("name", "trpo", {"trpo", "ppo"});
@@ -27,9 +30,9 @@ struct AlgoConfig {
   }
 };
 
-AlgoConfig load(const std::string& text, std::vector<std::string> sets = {}) {
+Schema load(const std::string& text, std::vector<std::string> sets = {}) {
   auto c = Config::from_string(text, "i210e.yaml", sets);
-  auto a = AlgoConfig::read(c.section("algo"));
+  auto a = Schema::read(c.section("algo"));
   c.finish();
   return a;
 }
@@ -103,11 +106,11 @@ TEST(Config, OverridesApplyAndAreNamedInErrors) {
 
 TEST(Config, ResolvedHoldsEveryDefaultAndReloads) {
   auto c = Config::from_string("algo:\n  step_size: 0.5\n", "x.yaml");
-  AlgoConfig::read(c.section("algo"));
+  Schema::read(c.section("algo"));
   c.finish();
   const std::string text = c.resolved_yaml();
   auto again = Config::from_string(text, "resolved.yaml");
-  auto a = AlgoConfig::read(again.section("algo"));
+  auto a = Schema::read(again.section("algo"));
   again.finish();
   EXPECT_DOUBLE_EQ(a.step_size, 0.5);
   EXPECT_EQ(a.iterations, 10);

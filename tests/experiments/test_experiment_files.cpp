@@ -1,58 +1,86 @@
 // Every experiment file in experiments/ loads and validates; the resolved configuration it
-// writes loads again to the same settings.
+// writes loads again to the same settings. One test per file; a file that names a BeATS
+// scenario ("beats:NAME") is skipped (GTEST_SKIP, so ctest reports the program as skipped)
+// when that file is not in $LWRL_BEATS_DIR.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <regex>
+#include <sstream>
 
 #include "experiments/experiment.hpp"
+#include "tests/support/test_support.hpp"
 
 using namespace lwrl;
 namespace fs = std::filesystem;
 
 namespace {
-bool beats_available() {
-  if (std::getenv("LWRL_BEATS_DIR")) return true;
-  return fs::exists(fs::path(LWRL_SOURCE_DIR) / "../shared/data/beats/210E_generated.xml");
-}
 std::vector<std::string> experiment_files() {
   std::vector<std::string> files;
   for (const auto& e : fs::recursive_directory_iterator(fs::path(LWRL_SOURCE_DIR) / "experiments"))
-    if (e.path().extension() == ".yaml") files.push_back(e.path().string());
+    if (e.path().extension() == ".yaml")
+      files.push_back(fs::relative(e.path(), LWRL_SOURCE_DIR).string());
   std::sort(files.begin(), files.end());
   return files;
 }
+
+// The BeATS file an experiment names (scenario: beats:NAME.xml), or "".
+std::string beats_scenario_of(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  std::smatch m;
+  const std::string s = text.str();
+  return std::regex_search(s, m, std::regex(R"(scenario:\s*beats:(\S+))")) ? m[1].str() : "";
+}
+
+class ExperimentFile : public ::testing::TestWithParam<std::string> {};
 }  // namespace
 
-TEST(ExperimentFiles, EveryFileLoadsAndItsResolvedFormReloads) {
+TEST(ExperimentFiles, AreFoundForEveryPaperExperiment) {
   const auto files = experiment_files();
-  ASSERT_GE(files.size(), 12u);
-  for (const auto& f : files) {
-    SCOPED_TRACE(f);
-    if (f.find("beats") != std::string::npos && !beats_available()) {
-      std::cout << "[ SKIPPED  ] " << f << ": the shared BeATS files are absent "
-                << "(set LWRL_BEATS_DIR)\n";
-      continue;
-    }
-    const Experiment x = Experiment::load(f);
-    EXPECT_FALSE(x.name.empty());
-    EXPECT_GT(x.train.iterations, 0);
-    const auto resolved = fs::temp_directory_path() / "lwrl_resolved.yaml";
-    {
-      std::ofstream out(resolved);
-      out << x.resolved_yaml();
-    }
-    // The resolved file sits elsewhere: relative scenario paths are already absolute or named.
-    const Experiment y = Experiment::load(resolved.string());
-    EXPECT_EQ(y.name, x.name);
-    EXPECT_EQ(y.algo.name, x.algo.name);
-    EXPECT_EQ(y.algo.step_size, x.algo.step_size);
-    EXPECT_EQ(y.policy.hidden, x.policy.hidden);
-    EXPECT_EQ(y.train.batch_size, x.train.batch_size);
-    EXPECT_EQ(y.eval.controllers, x.eval.controllers);
-    fs::remove(resolved);
-  }
+  EXPECT_GE(files.size(), 12u);
+  for (const char* dir : {"experiments/bay_bridge/", "experiments/i210e/", "experiments/painter/",
+                          "experiments/pendulum/"})
+    EXPECT_TRUE(std::any_of(files.begin(), files.end(),
+                            [&](const std::string& f) { return f.rfind(dir, 0) == 0; }))
+        << dir;
 }
+
+TEST_P(ExperimentFile, LoadsAndItsResolvedFormReloads) {
+  const std::string f = std::string(LWRL_SOURCE_DIR) + "/" + GetParam();
+  const std::string beats = beats_scenario_of(f);
+  if (!beats.empty() && lwrl::testing::beats_file(beats).empty())
+    GTEST_SKIP() << GetParam() << " needs the BeATS file " << beats
+                 << ", absent (set LWRL_BEATS_DIR to its folder)";
+  const Experiment x = Experiment::load(f);
+  EXPECT_FALSE(x.name.empty());
+  EXPECT_GT(x.train.iterations, 0);
+  const lwrl::testing::ScratchDir scratch("experiment_files");
+  const std::string resolved = scratch.file("resolved.yaml");
+  std::ofstream(resolved) << x.resolved_yaml();
+  // The resolved file sits elsewhere: relative scenario paths are already absolute or named.
+  const Experiment y = Experiment::load(resolved);
+  EXPECT_EQ(y.name, x.name);
+  EXPECT_EQ(y.env_type, x.env_type);
+  EXPECT_EQ(y.algo.name, x.algo.name);
+  EXPECT_EQ(y.algo.step_size, x.algo.step_size);
+  EXPECT_EQ(y.policy.hidden, x.policy.hidden);
+  EXPECT_EQ(y.train.batch_size, x.train.batch_size);
+  EXPECT_EQ(y.eval.controllers, x.eval.controllers);
+  EXPECT_EQ(y.resolved_yaml(), x.resolved_yaml());
+}
+
+INSTANTIATE_TEST_SUITE_P(Experiments, ExperimentFile, ::testing::ValuesIn(experiment_files()),
+                         [](const ::testing::TestParamInfo<std::string>& info) {
+                           std::string n = info.param.substr(std::string("experiments/").size());
+                           n = n.substr(0, n.size() - 5);  // without .yaml
+                           for (char& c : n)
+                             if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+                           return n;
+                         });
 
 TEST(ExperimentFiles, TheI210ExperimentsDifferOnlyInTheirHeads) {
   const std::string dir = std::string(LWRL_SOURCE_DIR) + "/experiments/i210e/";

@@ -1,7 +1,7 @@
-// Malformed inputs across every torch-free input path (issue 9): experiment-like YAML through
-// lwrl::Config (and --set overrides), scenario YAML, BeATS XML, CSV profiles, PGM / CSV target
-// images, and the bay_bridge / painter / freeway env sections. Each row is written to a scratch
-// folder from the string literals below and loaded; it must fail with an lwrl::InputError whose
+// Malformed inputs across every input path: the real experiment files of experiments/, each
+// with one edit, through Experiment::load (and --set overrides), scenario YAML, BeATS XML, CSV
+// profiles, PGM / CSV target images, and the bay_bridge / painter / freeway env sections. Each
+// row is written to a scratch folder and loaded; it must fail with an lwrl::InputError whose
 // message names the file and the key / element and says what was expected. Any other exception
 // (or none) fails the row.
 #include <gtest/gtest.h>
@@ -12,7 +12,10 @@
 
 #include <filesystem>
 #include <fstream>
+#include <algorithm>
 #include <functional>
+#include <sstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -26,6 +29,7 @@
 #include "envs/scenario/beats_import.hpp"
 #include "envs/scenario/builtin.hpp"
 #include "envs/scenario/yaml_io.hpp"
+#include "experiments/experiment.hpp"
 
 namespace fs = std::filesystem;
 using namespace lwrl;
@@ -40,22 +44,38 @@ fs::path scratch() {
 
 using Loader = std::function<void(const std::string& path)>;
 
-// An experiment-like schema, read as a component would read it.
-void read_experiment(const Config& c) {
-  c.require<std::string>("name");
-  c.get<uint64_t>("seed", 0);
-  c.get<int>("iterations", 100, at_least(1));
-  const Config algo = c.section("algo");
-  algo.choice("name", "trpo", {"trpo", "ppo", "vpg"});
-  algo.get<double>("step_size", 0.01, positive());
-  algo.get<double>("discount", 0.99, probability());
-  c.optional_section("policy").get<std::vector<int>>("hidden", {32, 32}, at_least(1));
-  c.finish();
-}
-void experiment(const std::string& p) { read_experiment(Config::load_file(p)); }
+// Experiment files through the real readers (Experiment::load: env, policy, baseline, train,
+// eval sections), with --set overrides.
+void experiment(const std::string& p) { Experiment::load(p); }
 Loader experiment_with(std::vector<std::string> overrides) {
-  return [overrides](const std::string& p) { read_experiment(Config::load_file(p, overrides)); };
+  return [overrides](const std::string& p) { Experiment::load(p, overrides); };
 }
+
+// A real experiment file of experiments/ with one edit: the first `find` replaced by `replace`
+// (an empty `find` appends). `line` is the line of the edit in the edited text.
+struct Variant {
+  std::string text;
+  int line = 0;
+};
+Variant edit(const std::string& experiment_file, const std::string& find,
+             const std::string& replace) {
+  std::ifstream in(std::string(LWRL_SOURCE_DIR) + "/experiments/" + experiment_file);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  Variant v{ss.str()};
+  if (v.text.empty()) throw std::runtime_error("experiments/" + experiment_file + ": missing");
+  const std::size_t at = find.empty() ? v.text.size() : v.text.find(find);
+  if (at == std::string::npos)
+    throw std::runtime_error("experiments/" + experiment_file + ": no \"" + find + "\"");
+  v.text.replace(at, find.size(), replace);
+  v.line = 1 + static_cast<int>(std::count(v.text.begin(), v.text.begin() + at, '\n'));
+  return v;
+}
+// "exp.yaml:<line of the edit + offset>:"
+std::string at_line(const Variant& v, int offset = 0) {
+  return "exp.yaml:" + std::to_string(v.line + offset) + ":";
+}
+
 void scenario(const std::string& p) { load_scenario_yaml(p); }
 void beats(const std::string& p) { import_beats(p); }
 void csv(const std::string& p) { read_csv(p); }
@@ -111,37 +131,68 @@ struct Row {
 #define XML_NET_CLOSE "</network></NetworkSet>\n"
 #define XML_TAIL "</scenario>\n"
 
+#define P_TRPO(find, replace) edit("pendulum/trpo.yaml", find, replace)
+#define MWR(find, replace) edit("i210e/mwr.yaml", find, replace)
+#define BAY(find, replace) edit("bay_bridge/ppo_clip.yaml", find, replace)
+
 const std::vector<Row>& rows() {
   static const std::vector<Row> table = {
-      // --- experiment-like YAML through lwrl::Config -------------------------------------
-      {"yaml_syntax_error", "exp.yaml", "name: x\nalgo: {name: trpo\n", experiment,
-       {"exp.yaml:", "YAML syntax error"}},
-      {"yaml_wrong_type", "exp.yaml", "name: x\niterations: many\nalgo: {}\n", experiment,
-       {"exp.yaml:2:", "iterations: expected an integer >= 1, got \"many\""}},
-      {"yaml_out_of_range", "exp.yaml", "name: x\nalgo:\n  discount: 1.5\n", experiment,
-       {"exp.yaml:3:", "algo.discount: expected a number in [0, 1], got \"1.5\""}},
-      {"yaml_unknown_key", "exp.yaml", "name: x\nalgo: {}\nitrations: 5\n", experiment,
-       {"exp.yaml:3:", "itrations: unknown key"}},
-      {"yaml_missing_key", "exp.yaml", "algo: {name: ppo}\n", experiment,
-       {"name: missing required key (expected a string)"}},
-      {"yaml_missing_section", "exp.yaml", "name: x\n", experiment,
-       {"algo: missing required section"}},
-      {"yaml_bad_choice", "exp.yaml", "name: x\nalgo: {name: sac}\n", experiment,
-       {"exp.yaml:2:", "algo.name: expected one of trpo, ppo, vpg, got \"sac\""}},
-      {"yaml_bad_list_item", "exp.yaml", "name: x\nalgo: {}\npolicy: {hidden: [32, x]}\n",
-       experiment, {"exp.yaml:3:", "policy.hidden[1]: expected an integer >= 1, got \"x\""}},
-      {"yaml_section_expected", "exp.yaml", "name: x\nalgo: 3\n", experiment,
-       {"exp.yaml:2:", "algo: expected a section of keys, got \"3\""}},
-      {"yaml_top_level_list", "exp.yaml", "- name\n- algo\n", experiment,
+      // --- experiment files (real ones of experiments/, edited) through Experiment::load --
+      {"yaml_syntax_error", "exp.yaml", P_TRPO("  hidden: [64, 64]\n  activation", "  hidden: [64, 64\n  activation").text,
+       experiment, {"exp.yaml:", "YAML syntax error"}},
+      {"yaml_wrong_type", "exp.yaml", P_TRPO("  iterations: 75", "  iterations: many").text, experiment,
+       {at_line(P_TRPO("  iterations: 75", "")), "train.iterations: expected a non-negative integer, got \"many\""}},
+      {"yaml_out_of_range", "exp.yaml", P_TRPO("  num_envs: 4", "  num_envs: 0").text, experiment,
+       {at_line(P_TRPO("  num_envs: 4", "")), "train.num_envs: expected an integer >= 1, got \"0\""}},
+      {"yaml_negative_seed", "exp.yaml", P_TRPO("seed: 0", "seed: -3").text, experiment,
+       {at_line(P_TRPO("seed: 0", "")), "seed: expected a non-negative integer, got \"-3\""}},
+      {"yaml_unknown_key", "exp.yaml", P_TRPO("", "itrations: 5\n").text, experiment,
+       {at_line(P_TRPO("", "itrations: 5\n")), "itrations: unknown key"}},
+      {"yaml_unknown_key_in_section", "exp.yaml",
+       P_TRPO("  activation: tanh", "  activation: tanh\n  activaton: relu").text, experiment,
+       {at_line(P_TRPO("  activation: tanh", ""), 1), "policy.activaton: unknown key"}},
+      {"yaml_missing_section", "exp.yaml", P_TRPO("env:\n  type: pendulum\n", "").text, experiment,
+       {"env: missing required section"}},
+      {"yaml_bad_choice", "exp.yaml", P_TRPO("  network: mlp", "  network: transformer").text,
+       experiment,
+       {at_line(P_TRPO("  network: mlp", "")),
+        "policy.network: expected one of mlp, conv, got \"transformer\""}},
+      {"yaml_bad_list_item", "exp.yaml", P_TRPO("  hidden: [64, 64]", "  hidden: [64, x]").text,
+       experiment,
+       {at_line(P_TRPO("  hidden: [64, 64]", "")), "policy.hidden[1]: expected an integer >= 1, got \"x\""}},
+      {"yaml_section_expected", "exp.yaml", P_TRPO("eval:\n  episodes: 10\n", "eval: 3\n").text,
+       experiment, {at_line(P_TRPO("eval:\n", "")), "eval: expected a section of keys, got \"3\""}},
+      {"yaml_baseline_type", "exp.yaml", P_TRPO("  type: value_net", "  type: gp").text, experiment,
+       {at_line(P_TRPO("  type: value_net", "")),
+        "baseline.type: expected one of linear, value_net, zero, got \"gp\""}},
+      {"yaml_controllers_off_freeway", "exp.yaml",
+       P_TRPO("  episodes: 10", "  episodes: 10\n  controllers: [alinea]").text, experiment,
+       {at_line(P_TRPO("  episodes: 10", ""), 1),
+        "eval.controllers: expert controllers apply to the freeway env only"}},
+      {"yaml_eval_env_set", "exp.yaml", MWR("demand_noise=0.02]", "demand_noise]").text, experiment,
+       {at_line(MWR("demand_noise=0.02]", "")), "eval.env_set: expected entries key=value"}},
+      {"yaml_even_kernel", "exp.yaml", MWR("  kernels: [5, 5, 5]", "  kernels: [5, 4, 5]").text,
+       experiment,
+       {at_line(MWR("  kernels: [5, 5, 5]", "")), "policy.kernels: expected odd kernel sizes"}},
+      {"yaml_freeway_reward", "exp.yaml", MWR("  reward: outflow_minus_vht", "  reward: speed").text,
+       experiment,
+       {at_line(MWR("  reward: outflow_minus_vht", "")),
+        "env.reward: expected one of outflow, outflow_minus_vht, got \"speed\""}},
+      {"yaml_bay_bridge_cells", "exp.yaml",
+       BAY("  type: bay_bridge\n", "  type: bay_bridge\n  cells: 0\n").text, experiment,
+       {at_line(BAY("  type: bay_bridge\n", ""), 1), "env.cells: expected an integer >= 1, got \"0\""}},
+      {"yaml_top_level_list", "exp.yaml", "- name\n- env\n", experiment,
        {"exp.yaml:1:", "expected a mapping of keys at the top level"}},
-      {"yaml_list_as_key", "exp.yaml", "name: x\nalgo: {}\n? [a, b]\n: 1\n", experiment,
-       {"exp.yaml:3:", "top level: expected a key name, got a list as a key"}},
-      {"set_out_of_range", "exp.yaml", "name: x\nalgo: {step_size: 0.1}\n",
-       experiment_with({"algo.step_size=-1"}),
-       {"exp.yaml (--set):", "algo.step_size: expected a positive number, got \"-1\""}},
-      {"set_without_value", "exp.yaml", "name: x\nalgo: {}\n", experiment_with({"algo.step_size"}),
-       {"exp.yaml (--set):", "expected key=value, got \"algo.step_size\""}},
-      {"set_through_a_value", "exp.yaml", "name: x\nalgo: {}\n", experiment_with({"name.x=1"}),
+      {"yaml_list_as_key", "exp.yaml", P_TRPO("", "? [a, b]\n: 1\n").text, experiment,
+       {at_line(P_TRPO("", "")), "top level: expected a key name, got a list as a key"}},
+      {"set_out_of_range", "exp.yaml", P_TRPO("", "").text,
+       experiment_with({"train.batch_size=-1"}),
+       {"exp.yaml (--set):", "train.batch_size: expected an integer >= 1, got \"-1\""}},
+      {"set_unknown_key", "exp.yaml", P_TRPO("", "").text, experiment_with({"policy.hiden=[8]"}),
+       {"exp.yaml (--set):", "policy.hiden: unknown key"}},
+      {"set_without_value", "exp.yaml", P_TRPO("", "").text, experiment_with({"train.batch_size"}),
+       {"exp.yaml (--set):", "expected key=value, got \"train.batch_size\""}},
+      {"set_through_a_value", "exp.yaml", P_TRPO("", "").text, experiment_with({"name.x=1"}),
        {"exp.yaml (--set):", "name is not a section"}},
 
       // --- scenario YAML -------------------------------------------------------------------

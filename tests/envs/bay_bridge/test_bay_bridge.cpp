@@ -1,5 +1,5 @@
 // BayBridge env: defaults from `type: bay_bridge`, vehicle conservation through queue and
-// bridge, density bounds, clipping to bounds and to the queue, NaN rejection, determinism, the
+// bridge at every step (against the closed-form arrivals), density bounds, clipping to bounds and to the queue, NaN rejection, determinism, the
 // CFL check of the configuration, and a feed-forward control that tracks z(t) (well-posedness).
 #include <gtest/gtest.h>
 
@@ -26,6 +26,12 @@ BayBridgeConfig from_yaml(const std::string& text) {
 std::string error_of(const std::string& text) {
   return lwrl::testing::input_error_of([&] { from_yaml(text); });
 }
+// Vehicles on the bridge from the densities: sum of rho_i dx (veh/mi x mi).
+double on_the_bridge(const BayBridge& env) {
+  double n = 0;
+  for (double rho : env.densities()) n += rho * env.godunov().dx();
+  return n;
+}
 }  // namespace
 
 TEST(BayBridge, DefaultsFromTypeOnly) {
@@ -39,59 +45,47 @@ TEST(BayBridge, DefaultsFromTypeOnly) {
   EXPECT_GE(env.spec().horizon * env.spec().decision_dt_s, 3 * 300.0);
 }
 
-TEST(BayBridge, ConservesVehiclesWithAccidentsAndRandomActions) {
-  auto cfg = from_yaml("env:\n  accidents: {enabled: true, rate_per_h: 30}\n"
+TEST(BayBridge, ConservesVehiclesEveryStepWithAccidentsAndRandomActions) {
+  // Without noise the arrivals of a decision are known in closed form, a(t) = max(0, 7000 +
+  // 1500 sin(2 pi t / 1200)) veh/h over 10 s, and every step balances exactly:
+  //   a(t) x 10 s = change of the queue + change of the vehicles on the bridge + vehicles out.
+  auto cfg = from_yaml("env:\n  arrival_noise_vph: 0\n  accidents: {enabled: true, rate_per_h: 30}\n"
                        "  road: {cell_spread: 0.1}\n");
   BayBridge env(cfg);
   std::vector<float> obs(env.spec().obs_size()), act(1);
   Rng rng(7);
-  long steps = 0;
-  double max_rho = 0, min_rho = 1e300;
-  for (uint64_t ep = 0; steps < 100000; ++ep) {
+  double max_rho = 0, min_rho = 1e300, arrived_total = 0;
+  for (uint64_t ep = 0; ep < 40; ++ep) {
     env.reset(ep, obs);
-    const double start = env.metrics().vehicles_mainline + env.queue_veh();
-    double arrived = 0, prev_total = start, prev_out = 0;
-    for (;;) {
+    double queue = env.queue_veh(), road = on_the_bridge(env), out = 0;
+    ASSERT_NEAR(env.metrics().vehicles_mainline, road, 1e-9 * road);
+    ASSERT_EQ(env.metrics().vehicles_queue, queue);
+    for (int k = 0;; ++k) {
+      const double arrived =
+          std::max(0.0, 7000 + 1500 * std::sin(6.283185307179586 * k * 10.0 / 1200)) * 10 / 3600;
       act[0] = static_cast<float>(rng.uniform(-2000, 14000));  // includes out-of-bound values
       const auto r = env.step(act, obs);
-      ++steps;
       for (double d : env.densities()) { max_rho = std::max(max_rho, d); min_rho = std::min(min_rho, d); }
       ASSERT_GE(env.queue_veh(), 0.0);
       const auto m = env.metrics();
-      // In the queue + on the bridge + gone = start + arrivals: arrivals inferred per step must be
-      // non-negative and bounded by the arrival process (mean + amplitude + 6 sigma).
-      const double total = m.vehicles_mainline + m.vehicles_queue;
-      const double arr = (total - prev_total) + (m.vehicles_out - prev_out);
-      EXPECT_GE(arr, -1e-9);
-      EXPECT_LE(arr, (7000 + 1500 + 6 * 500) * 10 / 3600.0 + 1e-9);
-      arrived += arr;
-      prev_total = total;
-      prev_out = m.vehicles_out;
+      const double dq = env.queue_veh() - queue, dn = on_the_bridge(env) - road,
+                   dout = m.vehicles_out - out;
+      ASSERT_NEAR(dq + dn + dout, arrived, 1e-9 * (queue + road + arrived))
+          << "episode " << ep << ", step " << k << ": queue " << dq << ", bridge " << dn
+          << ", out " << dout;
+      ASSERT_NEAR(m.vehicles_mainline, on_the_bridge(env), 1e-9 * road + 1e-9);
+      ASSERT_EQ(m.vehicles_queue, env.queue_veh());
+      queue = env.queue_veh();
+      road = on_the_bridge(env);
+      out = m.vehicles_out;
+      arrived_total += arrived;
       if (r.done()) break;
     }
-    EXPECT_GT(arrived, 0);
+    EXPECT_GT(out, 0);
   }
+  EXPECT_GT(arrived_total, 0);
   EXPECT_GE(min_rho, -1e-9);
   EXPECT_LE(max_rho, 1000 * 1.1 * (1 + 1e-9));
-}
-
-TEST(BayBridge, ExactQueueBalanceWithoutNoise) {
-  // Noise-free arrivals are known: the vehicles in queue + bridge + out equal start + integral.
-  auto cfg = from_yaml("env:\n  arrival_noise_vph: 0\n  accidents: {enabled: true, rate_per_h: 30}\n");
-  BayBridge env(cfg);
-  std::vector<float> obs(1), act(1);
-  Rng rng(3);
-  env.reset(11, obs);
-  const double start = env.metrics().vehicles_mainline + env.queue_veh();
-  double arrivals = 0;
-  for (int k = 0;; ++k) {
-    const double t = k * 10.0;
-    arrivals += std::max(0.0, 7000 + 1500 * std::sin(6.283185307179586 * t / 1200)) * 10 / 3600.0;
-    act[0] = static_cast<float>(rng.uniform(0, 10000));
-    if (env.step(act, obs).done()) break;
-  }
-  const auto m = env.metrics();
-  EXPECT_NEAR(m.vehicles_mainline + m.vehicles_queue + m.vehicles_out, start + arrivals, 1e-8 * arrivals);
 }
 
 TEST(BayBridge, ClipsToBoundsAndQueueAndRejectsNaN) {

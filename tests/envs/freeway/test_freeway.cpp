@@ -1,5 +1,6 @@
 // Freeway env: spec of the paper's I-210 setting, observation contents, reward = outflow /
-// scale (from the CTM's counters), metrics over the control period, seeding, config checks.
+// scale (from the CTM's counters), the outflow_minus_vht reward and the metrics of a one-cell
+// corridor stepped by hand, metrics over the control period, seeding, config checks.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -123,4 +124,82 @@ TEST(Freeway, ConfigDefaultsAndErrors) {
   ok.reset(0, obs);
   act[3] = std::nanf("");
   EXPECT_THROW(ok.step(act, obs), InputError);
+}
+
+namespace {
+// One cell of 1 km, 1 lane (C = 2000 veh/h, vf = 100 km/h, w = 25 km/h), simulated every 10 s,
+// fed only by a metered on-ramp (720 veh/h, ramp capacity 900 veh/h) and drained by an
+// off-ramp that takes half of the cell's outflow. Per 10 s step: 2 vehicles arrive at the
+// ramp, the ramp sends min(queue, 2.5, rate x 10 s), the cell sends vf dt / L = 5/18 of its
+// vehicles (supplies never bind: the cell stays far below its critical 20 vehicles).
+Scenario one_cell_with_a_metered_ramp() {
+  Scenario s;
+  s.name = "one_cell";
+  s.sim_dt_s = 10;
+  Cell c;
+  c.length_m = 1000;
+  c.lanes = 1;
+  c.capacity_vph_per_lane = 2000;
+  c.free_flow_speed_kph = 100;
+  c.congestion_speed_kph = 25;
+  s.cells = {c};
+  s.mainline_demand_vph.values = {0};
+  OnRamp on;
+  on.name = "on";
+  on.capacity_vph = 900;
+  on.demand_vph.values = {720};
+  s.on_ramps = {on};
+  OffRamp off;
+  off.name = "off";
+  off.split.values = {0.5};
+  s.off_ramps = {off};
+  return s;
+}
+FreewayConfig two_decisions_of_20_s(const std::string& reward) {
+  FreewayConfig c;
+  c.start_s = 0;
+  c.warmup_s = 0;
+  c.decision_dt_s = 20;
+  c.duration_s = 40;
+  c.demand_noise = 0;
+  c.reward = reward;
+  c.reward_scale = 2;
+  c.vht_weight = 90;
+  return c;
+}
+}  // namespace
+
+// The experiments' reward, outflow_minus_vht = (vehicles out - vht_weight x vehicle-hours on
+// the cells and in the queues) / reward_scale per decision, against the CTM stepped by hand.
+//   Decision 1 (rate 360 veh/h = 1 vehicle per step), from the empty network:
+//     step 1: queue 0, cell 0 -> nothing leaves; queue 2 - 1 = 1, cell 1
+//     step 2: 10 s x (1 + 1) = 20 veh.s; 5/18 leaves; queue 1 + 2 - 1 = 2, cell 31/18
+//     reward = (5/18 - 90 x 20 / 3600) / 2 = -1/9
+//   Decision 2 (rate 720 veh/h = 2 vehicles per step):
+//     step 3: 10 s x (2 + 31/18) veh.s; 5/18 x 31/18 = 155/324 leaves; cell 1051/324
+//     step 4: 10 s x (2 + 1051/324) veh.s; 5/18 x 1051/324 = 5255/5832 leaves
+//     outflow 8045/5832, 29050/324 veh.s, reward = (8045/5832 - 90 x 29050/324 / 3600) / 2
+TEST(Freeway, OutflowMinusVhtRewardIsTheHandComputedOne) {
+  const double out1 = 5.0 / 18, vs1 = 20, out2 = 8045.0 / 5832, vs2 = 29050.0 / 324;
+  for (const std::string reward : {"outflow_minus_vht", "outflow"}) {
+    SCOPED_TRACE(reward);
+    const double w = reward == "outflow" ? 0.0 : 90.0 / 3600;  // per vehicle-second
+    Freeway env(two_decisions_of_20_s(reward), one_cell_with_a_metered_ramp());
+    ASSERT_EQ(env.spec().horizon, 2);
+    std::vector<float> obs(env.spec().obs_size());
+    env.reset(0, obs);
+    std::vector<float> rate{360.f};
+    const StepResult r1 = env.step(rate, obs);
+    EXPECT_NEAR(r1.reward, (out1 - w * vs1) / 2, 1e-12);
+    if (w > 0) EXPECT_NEAR(r1.reward, -1.0 / 9, 1e-12);
+    EXPECT_FALSE(r1.truncated);
+    rate[0] = 720.f;
+    const StepResult r2 = env.step(rate, obs);
+    EXPECT_NEAR(r2.reward, (out2 - w * vs2) / 2, 1e-12);
+    EXPECT_TRUE(r2.truncated);
+    // The episode's metrics are the same hand-computed totals (vehicle-hours, vehicles out).
+    const TrafficMetrics m = env.metrics();
+    EXPECT_NEAR(m.vehicles_out, out1 + out2, 1e-12);
+    EXPECT_NEAR(m.vht(), (vs1 + vs2) / 3600, 1e-12);
+  }
 }

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Sanitizer run of the torch-free tests (issue 9): configures build-asan with
+# Sanitizer run of the torch-free tests: configures build-asan with
 # -DLWRL_SANITIZE=address,undefined, builds ONLY the test executables that link nothing but the
 # torch-free libraries (lwrl_core, lwrl_lwr, lwrl_ctm, lwrl_scenario, lwrl_freeway,
 # lwrl_bay_bridge, lwrl_painter, lwrl_pendulum, lwrl_controllers) and runs them with ctest.
@@ -21,7 +21,7 @@ TESTS=(
   test_bay_bridge test_painter test_pendulum
   test_scenario_yaml test_beats_import test_resolve
   test_ctm test_freeway test_controllers
-  test_malformed_inputs
+  test_malformed_inputs test_env_conformance test_communicator
 )
 
 all=false

@@ -17,18 +17,32 @@ namespace {
 // Thrown in the ranks that wait while another rank fails; run() reports the first failure.
 struct RankFailed {};
 
-enum class Op { sum_float, sum_double, broadcast_float, broadcast_bytes, allgather, allgatherv,
-                barrier };
+enum class Op {
+  sum_float,
+  sum_double,
+  broadcast_float,
+  broadcast_bytes,
+  allgather,
+  allgatherv,
+  barrier
+};
 
 const char* op_name(Op op) {
   switch (op) {
-    case Op::sum_float: return "allreduce_sum(float)";
-    case Op::sum_double: return "allreduce_sum(double)";
-    case Op::broadcast_float: return "broadcast(float)";
-    case Op::broadcast_bytes: return "broadcast(bytes)";
-    case Op::allgather: return "allgather";
-    case Op::allgatherv: return "allgatherv";
-    case Op::barrier: return "barrier";
+    case Op::sum_float:
+      return "allreduce_sum(float)";
+    case Op::sum_double:
+      return "allreduce_sum(double)";
+    case Op::broadcast_float:
+      return "broadcast(float)";
+    case Op::broadcast_bytes:
+      return "broadcast(bytes)";
+    case Op::allgather:
+      return "allgather";
+    case Op::allgatherv:
+      return "allgatherv";
+    case Op::barrier:
+      return "barrier";
   }
   return "?";
 }
@@ -88,7 +102,8 @@ class World {
 
   void run(const std::function<void(Communicator&)>& rank_main) {
     std::vector<std::thread> threads;
-    for (int r = 0; r < size(); ++r) threads.emplace_back([this, r, &rank_main] { rank_thread(r, rank_main); });
+    for (int r = 0; r < size(); ++r)
+      threads.emplace_back([this, r, &rank_main] { rank_thread(r, rank_main); });
     for (auto& t : threads) t.join();
     if (first_error_) std::rethrow_exception(first_error_);
   }
@@ -172,7 +187,8 @@ class World {
   template <class T>
   void sum() {
     const std::size_t n = parts_[0].n;
-    std::vector<T> acc(static_cast<const T*>(parts_[0].data), static_cast<const T*>(parts_[0].data) + n);
+    std::vector<T> acc(static_cast<const T*>(parts_[0].data),
+                       static_cast<const T*>(parts_[0].data) + n);
     for (std::size_t k = 1; k < parts_.size(); ++k) {
       const T* x = static_cast<const T*>(parts_[k].data);
       for (std::size_t i = 0; i < n; ++i) acc[i] += x[i];
@@ -183,8 +199,10 @@ class World {
   void complete() {
     const Part& root = parts_[static_cast<std::size_t>(parts_[0].root)];
     switch (op_) {
-      case Op::sum_float: return sum<float>();
-      case Op::sum_double: return sum<double>();
+      case Op::sum_float:
+        return sum<float>();
+      case Op::sum_double:
+        return sum<double>();
       case Op::broadcast_float:
         for (const Part& p : parts_)
           if (p.data != root.data)
@@ -203,7 +221,8 @@ class World {
         for (const Part& p : parts_) *p.out = all;
         return;
       }
-      case Op::barrier: return;
+      case Op::barrier:
+        return;
     }
   }
 
@@ -224,8 +243,8 @@ class World {
   std::vector<Part> parts_;
   std::mutex m_;
   std::condition_variable cv_;
-  int turn_ = 0;        // the rank that may run
-  int arrived_ = 0;     // ranks in the current collective (0 .. arrived_-1)
+  int turn_ = 0;     // the rank that may run
+  int arrived_ = 0;  // ranks in the current collective (0 .. arrived_-1)
   Op op_ = Op::barrier;
   uint64_t generation_ = 0;  // collectives completed
   int finished_ = 0, first_finished_ = -1;

@@ -144,9 +144,11 @@ TEST(ThreadWorld, AnExceptionOnOneRankEndsEveryRank) {
               w.barrier();  // ranks 0 and 2 wait here and are released
             }),
             "rank 1 broke");
-  EXPECT_NE(failure_of(2, [](Communicator& w) { if (w.rank() == 1) w.abort("gave up", 3); w.barrier(); })
-                .find("rank 1 aborted (code 3): gave up"),
-            std::string::npos);
+  const std::string aborted = failure_of(2, [](Communicator& w) {
+    if (w.rank() == 1) w.abort("gave up", 3);
+    w.barrier();
+  });
+  EXPECT_NE(aborted.find("rank 1 aborted (code 3): gave up"), std::string::npos) << aborted;
 }
 
 TEST(ThreadWorld, MismatchedCollectivesAreErrorsNotHangs) {

@@ -45,7 +45,8 @@ TEST(Shard, SelectAndEveryKthPartitionTheGlobalRows) {
   on_every_world([](dist::Communicator& w) {
     const RankRows s = make_setup(w);
     // Every global row of a minibatch is held by exactly one rank.
-    const torch::Tensor idx = torch::tensor({0, 7, 3, 14, 2, 9}, torch::kLong) % s.shard.global_rows;
+    const torch::Tensor idx =
+        torch::tensor({0, 7, 3, 14, 2, 9}, torch::kLong) % s.shard.global_rows;
     const torch::Tensor mine = s.shard.select(idx);
     EXPECT_EQ(static_cast<int64_t>(s.shard.total(static_cast<double>(mine.numel()))), idx.numel());
     if (s.shard.distributed())  // the local rows point at the right global rows, in order
@@ -58,7 +59,9 @@ TEST(Shard, SelectAndEveryKthPartitionTheGlobalRows) {
     EXPECT_EQ(count, (s.shard.global_rows + 3) / 4);
     EXPECT_EQ(static_cast<int64_t>(s.shard.total(static_cast<double>(kth.numel()))), count);
     EXPECT_NEAR(s.shard.total(s.shard.mean(s.local.index_select(0, kth), count).item<double>()),
-                s.global.index_select(0, torch::arange(0, s.shard.global_rows, 4)).mean().item<double>(),
+                s.global.index_select(0, torch::arange(0, s.shard.global_rows, 4))
+                    .mean()
+                    .item<double>(),
                 1e-5);
   });
 }
@@ -71,7 +74,8 @@ TEST(Shard, MeansVarianceAndStandardisationAreThoseOfTheWholeBatch) {
     EXPECT_NEAR(s.shard.variance(s.local), s.global.var().item<double>(), 1e-4);
     const torch::Tensor z = s.shard.standardize(s.local, s.shard.global_rows);
     const torch::Tensor zg = (s.global - s.global.mean()) / (s.global.std() + 1e-8);
-    const torch::Tensor expected = s.shard.distributed() ? zg.index_select(0, s.shard.global_index) : zg;
+    const torch::Tensor expected =
+        s.shard.distributed() ? zg.index_select(0, s.shard.global_index) : zg;
     EXPECT_LT((z - expected).abs().max().item<double>(), 1e-5);
   });
 }
@@ -80,9 +84,11 @@ TEST(Shard, SummedGradientIsTheGradientOfTheBatchMeanPlusOnceTheRegulariser) {
   on_every_world([](dist::Communicator& comm) {
     const RankRows s = make_setup(comm);
     torch::Tensor theta = torch::full({2}, 0.5, torch::requires_grad());
-    // L = mean_rows(theta0 q + theta1 q^2) + theta . theta  ->  dL/dtheta = (mean q, mean q^2) + 2 theta
+    // L = mean_rows(theta0 q + theta1 q^2) + theta . theta
+    //   ->  dL/dtheta = (mean q, mean q^2) + 2 theta
     const torch::Tensor loss =
-        s.shard.mean(theta[0] * s.local + theta[1] * s.local.pow(2)) + s.shard.once((theta * theta).sum());
+        s.shard.mean(theta[0] * s.local + theta[1] * s.local.pow(2)) +
+        s.shard.once((theta * theta).sum());
     loss.backward();
     s.shard.sum_gradients({theta});
     EXPECT_NEAR(theta.grad()[0].item<double>(), s.global.mean().item<double>() + 1.0, 1e-5);

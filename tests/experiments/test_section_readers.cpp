@@ -29,13 +29,13 @@ TEST(SectionReaders, PolicyBaselineTrainAndEvalDefaultsOnTheBayBridgeFile) {
   EXPECT_EQ(x.policy.network, "mlp");
   EXPECT_EQ(x.policy.hidden, (std::vector<int>{32, 32}));
   EXPECT_EQ(x.policy.activation, "tanh");
-  EXPECT_EQ(x.policy.init_log_std, 0.0);   // std 1, rllab / garage
+  EXPECT_EQ(x.policy.init_log_std, 0.0);  // std 1, rllab / garage
   EXPECT_EQ(x.policy.min_log_std, -5.0);
   EXPECT_TRUE(x.policy.normalize_obs);
   EXPECT_EQ(x.policy.last_layer_scale, 0.01);
   EXPECT_EQ(x.policy.init_mean, 0.0);
   EXPECT_EQ(x.baseline.type, "linear");
-  EXPECT_EQ(x.baseline.ridge, 1e-5);       // rllab's LinearFeatureBaseline reg_coeff
+  EXPECT_EQ(x.baseline.ridge, 1e-5);  // rllab's LinearFeatureBaseline reg_coeff
   EXPECT_EQ(x.train.iterations, 100);
   EXPECT_EQ(x.train.batch_size, 4800);
   EXPECT_EQ(x.train.num_envs, 4);
@@ -92,9 +92,9 @@ TEST(SectionReaders, ConvPolicyValueBaselineAndNoisyEvaluationOnTheI210File) {
 }
 
 TEST(SectionReaders, OverridesReachTheReaders) {
-  const Experiment x = load("pendulum/trpo.yaml",
-                            {"policy.hidden=[8]", "baseline.epochs=2", "train.num_envs=2",
-                             "eval.episodes=3", "env.max_torque=1.5"});
+  const Experiment x =
+      load("pendulum/trpo.yaml", {"policy.hidden=[8]", "baseline.epochs=2", "train.num_envs=2",
+                                  "eval.episodes=3", "env.max_torque=1.5"});
   EXPECT_EQ(x.policy.hidden, (std::vector<int>{8}));
   EXPECT_EQ(x.baseline.epochs, 2);
   EXPECT_EQ(x.train.num_envs, 2);

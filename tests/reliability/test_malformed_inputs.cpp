@@ -1,21 +1,20 @@
-// Malformed inputs across every input path: the real experiment files of experiments/, each
-// with one edit, through Experiment::load (and --set overrides), scenario YAML, BeATS XML, CSV
-// profiles, PGM / CSV target images, and the bay_bridge / painter / freeway env sections. Each
-// row is written to a scratch folder and loaded; it must fail with an lwrl::InputError whose
+// Malformed inputs across every torch-free input path: YAML through lwrl::Config (and --set
+// overrides) into the real bay_bridge reader, scenario YAML, BeATS XML, CSV profiles, PGM / CSV
+// target images, and the bay_bridge / painter / freeway env sections (the experiment files
+// themselves: tests/experiments/test_experiment_inputs.cpp). Each row is written to a scratch
+// folder and loaded; it must fail with an lwrl::InputError whose
 // message names the file and the key / element and says what was expected. Any other exception
 // (or none) fails the row.
 #include <gtest/gtest.h>
 
+#include "tests/support/malformed_rows.hpp"
 #include "tests/support/test_support.hpp"
 
 #include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
-#include <algorithm>
 #include <functional>
-#include <sstream>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -29,7 +28,6 @@
 #include "envs/scenario/beats_import.hpp"
 #include "envs/scenario/builtin.hpp"
 #include "envs/scenario/yaml_io.hpp"
-#include "experiments/experiment.hpp"
 
 namespace fs = std::filesystem;
 using namespace lwrl;
@@ -44,46 +42,19 @@ fs::path scratch() {
 
 using Loader = std::function<void(const std::string& path)>;
 
-// Experiment files through the real readers (Experiment::load: env, policy, baseline, train,
-// eval sections), with --set overrides.
-void experiment(const std::string& p) { Experiment::load(p); }
-Loader experiment_with(std::vector<std::string> overrides) {
-  return [overrides](const std::string& p) { Experiment::load(p, overrides); };
-}
-
-// A real experiment file of experiments/ with one edit: the first `find` replaced by `replace`
-// (an empty `find` appends). `line` is the line of the edit in the edited text.
-struct Variant {
-  std::string text;
-  int line = 0;
-};
-Variant edit(const std::string& experiment_file, const std::string& find,
-             const std::string& replace) {
-  std::ifstream in(std::string(LWRL_SOURCE_DIR) + "/experiments/" + experiment_file);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  Variant v{ss.str()};
-  if (v.text.empty()) throw std::runtime_error("experiments/" + experiment_file + ": missing");
-  const std::size_t at = find.empty() ? v.text.size() : v.text.find(find);
-  if (at == std::string::npos)
-    throw std::runtime_error("experiments/" + experiment_file + ": no \"" + find + "\"");
-  v.text.replace(at, find.size(), replace);
-  v.line = 1 + static_cast<int>(std::count(v.text.begin(), v.text.begin() + at, '\n'));
-  return v;
-}
-// "exp.yaml:<line of the edit + offset>:"
-std::string at_line(const Variant& v, int offset = 0) {
-  return "exp.yaml:" + std::to_string(v.line + offset) + ":";
-}
-
 void scenario(const std::string& p) { load_scenario_yaml(p); }
 void beats(const std::string& p) { import_beats(p); }
 void csv(const std::string& p) { read_csv(p); }
 void image(const std::string& p) { painter::load_target_image(p); }
-void bay_bridge_env(const std::string& p) {
-  const Config c = Config::load_file(p);
+void bay_bridge_env_from(const Config& c) {
   BayBridge env(BayBridgeConfig::read(c.section("env")));
   c.finish();
+}
+void bay_bridge_env(const std::string& p) { bay_bridge_env_from(Config::load_file(p)); }
+Loader bay_bridge_env_with(std::vector<std::string> overrides) {
+  return [overrides](const std::string& p) {
+    bay_bridge_env_from(Config::load_file(p, overrides));
+  };
 }
 void painter_env(const std::string& p) {
   const Config c = Config::load_file(p);
@@ -97,16 +68,7 @@ void freeway_env(const std::string& p) {
   Freeway env(fc, builtin_i210e());
 }
 
-struct Row {
-  const char* name;
-  const char* file;      // written in the scratch folder
-  std::string text;      // may hold NUL bytes
-  Loader load;
-  std::vector<std::string> expect;  // substrings of the message (besides the file name)
-  const char* aux_file = nullptr;   // a second file the first one refers to
-  const char* aux_text = nullptr;
-  bool names_file = true;           // the message starts with the file's path
-};
+using Row = lwrl::testing::MalformedRow;
 
 // A valid corridor for the scenario rows to break: 2 cells of 200 m (CFL: 100 km/h x 4 s =
 // 111 m), one on-ramp into cell 1, one off-ramp from cell 0.
@@ -131,69 +93,32 @@ struct Row {
 #define XML_NET_CLOSE "</network></NetworkSet>\n"
 #define XML_TAIL "</scenario>\n"
 
-#define P_TRPO(find, replace) edit("pendulum/trpo.yaml", find, replace)
-#define MWR(find, replace) edit("i210e/mwr.yaml", find, replace)
-#define BAY(find, replace) edit("bay_bridge/ppo_clip.yaml", find, replace)
-
 const std::vector<Row>& rows() {
   static const std::vector<Row> table = {
-      // --- experiment files (real ones of experiments/, edited) through Experiment::load --
-      {"yaml_syntax_error", "exp.yaml", P_TRPO("  hidden: [64, 64]\n  activation", "  hidden: [64, 64\n  activation").text,
-       experiment, {"exp.yaml:", "YAML syntax error"}},
-      {"yaml_wrong_type", "exp.yaml", P_TRPO("  iterations: 75", "  iterations: many").text, experiment,
-       {at_line(P_TRPO("  iterations: 75", "")), "train.iterations: expected a non-negative integer, got \"many\""}},
-      {"yaml_out_of_range", "exp.yaml", P_TRPO("  num_envs: 4", "  num_envs: 0").text, experiment,
-       {at_line(P_TRPO("  num_envs: 4", "")), "train.num_envs: expected an integer >= 1, got \"0\""}},
-      {"yaml_negative_seed", "exp.yaml", P_TRPO("seed: 0", "seed: -3").text, experiment,
-       {at_line(P_TRPO("seed: 0", "")), "seed: expected a non-negative integer, got \"-3\""}},
-      {"yaml_unknown_key", "exp.yaml", P_TRPO("", "itrations: 5\n").text, experiment,
-       {at_line(P_TRPO("", "itrations: 5\n")), "itrations: unknown key"}},
-      {"yaml_unknown_key_in_section", "exp.yaml",
-       P_TRPO("  activation: tanh", "  activation: tanh\n  activaton: relu").text, experiment,
-       {at_line(P_TRPO("  activation: tanh", ""), 1), "policy.activaton: unknown key"}},
-      {"yaml_missing_section", "exp.yaml", P_TRPO("env:\n  type: pendulum\n", "").text, experiment,
+      // --- YAML through lwrl::Config (and --set overrides) into a real reader ------------
+      {"yaml_syntax_error", "e.yaml", "env:\n  cells: [20\n", bay_bridge_env,
+       {"e.yaml:", "YAML syntax error"}},
+      {"yaml_wrong_type", "e.yaml", "env:\n  type: bay_bridge\n  horizon: many\n", bay_bridge_env,
+       {"e.yaml:3:", "env.horizon: expected an integer >= 1, got \"many\""}},
+      {"yaml_unknown_key", "e.yaml", "env:\n  type: bay_bridge\nextra: 5\n", bay_bridge_env,
+       {"e.yaml:3:", "extra: unknown key"}},
+      {"yaml_missing_section", "e.yaml", "name: x\n", bay_bridge_env,
        {"env: missing required section"}},
-      {"yaml_bad_choice", "exp.yaml", P_TRPO("  network: mlp", "  network: transformer").text,
-       experiment,
-       {at_line(P_TRPO("  network: mlp", "")),
-        "policy.network: expected one of mlp, conv, got \"transformer\""}},
-      {"yaml_bad_list_item", "exp.yaml", P_TRPO("  hidden: [64, 64]", "  hidden: [64, x]").text,
-       experiment,
-       {at_line(P_TRPO("  hidden: [64, 64]", "")), "policy.hidden[1]: expected an integer >= 1, got \"x\""}},
-      {"yaml_section_expected", "exp.yaml", P_TRPO("eval:\n  episodes: 10\n", "eval: 3\n").text,
-       experiment, {at_line(P_TRPO("eval:\n", "")), "eval: expected a section of keys, got \"3\""}},
-      {"yaml_baseline_type", "exp.yaml", P_TRPO("  type: value_net", "  type: gp").text, experiment,
-       {at_line(P_TRPO("  type: value_net", "")),
-        "baseline.type: expected one of linear, value_net, zero, got \"gp\""}},
-      {"yaml_controllers_off_freeway", "exp.yaml",
-       P_TRPO("  episodes: 10", "  episodes: 10\n  controllers: [alinea]").text, experiment,
-       {at_line(P_TRPO("  episodes: 10", ""), 1),
-        "eval.controllers: expert controllers apply to the freeway env only"}},
-      {"yaml_eval_env_set", "exp.yaml", MWR("demand_noise=0.02]", "demand_noise]").text, experiment,
-       {at_line(MWR("demand_noise=0.02]", "")), "eval.env_set: expected entries key=value"}},
-      {"yaml_even_kernel", "exp.yaml", MWR("  kernels: [5, 5, 5]", "  kernels: [5, 4, 5]").text,
-       experiment,
-       {at_line(MWR("  kernels: [5, 5, 5]", "")), "policy.kernels: expected odd kernel sizes"}},
-      {"yaml_freeway_reward", "exp.yaml", MWR("  reward: outflow_minus_vht", "  reward: speed").text,
-       experiment,
-       {at_line(MWR("  reward: outflow_minus_vht", "")),
-        "env.reward: expected one of outflow, outflow_minus_vht, got \"speed\""}},
-      {"yaml_bay_bridge_cells", "exp.yaml",
-       BAY("  type: bay_bridge\n", "  type: bay_bridge\n  cells: 0\n").text, experiment,
-       {at_line(BAY("  type: bay_bridge\n", ""), 1), "env.cells: expected an integer >= 1, got \"0\""}},
-      {"yaml_top_level_list", "exp.yaml", "- name\n- env\n", experiment,
-       {"exp.yaml:1:", "expected a mapping of keys at the top level"}},
-      {"yaml_list_as_key", "exp.yaml", P_TRPO("", "? [a, b]\n: 1\n").text, experiment,
-       {at_line(P_TRPO("", "")), "top level: expected a key name, got a list as a key"}},
-      {"set_out_of_range", "exp.yaml", P_TRPO("", "").text,
-       experiment_with({"train.batch_size=-1"}),
-       {"exp.yaml (--set):", "train.batch_size: expected an integer >= 1, got \"-1\""}},
-      {"set_unknown_key", "exp.yaml", P_TRPO("", "").text, experiment_with({"policy.hiden=[8]"}),
-       {"exp.yaml (--set):", "policy.hiden: unknown key"}},
-      {"set_without_value", "exp.yaml", P_TRPO("", "").text, experiment_with({"train.batch_size"}),
-       {"exp.yaml (--set):", "expected key=value, got \"train.batch_size\""}},
-      {"set_through_a_value", "exp.yaml", P_TRPO("", "").text, experiment_with({"name.x=1"}),
-       {"exp.yaml (--set):", "name is not a section"}},
+      {"yaml_bad_choice", "e.yaml", "env:\n  target_shape: square\n", bay_bridge_env,
+       {"e.yaml:2:", "env.target_shape: expected one of sine, step, constant, got \"square\""}},
+      {"yaml_section_expected", "e.yaml", "env: 3\n", bay_bridge_env,
+       {"e.yaml:1:", "env: expected a section of keys, got \"3\""}},
+      {"yaml_top_level_list", "e.yaml", "- env\n", bay_bridge_env,
+       {"e.yaml:1:", "expected a mapping of keys at the top level"}},
+      {"yaml_list_as_key", "e.yaml", "env: {}\n? [a, b]\n: 1\n", bay_bridge_env,
+       {"e.yaml:2:", "top level: expected a key name, got a list as a key"}},
+      {"set_out_of_range", "e.yaml", "env: {}\n", bay_bridge_env_with({"env.cells=0"}),
+       {"e.yaml (--set):", "env.cells: expected an integer >= 1, got \"0\""}},
+      {"set_without_value", "e.yaml", "env: {}\n", bay_bridge_env_with({"env.cells"}),
+       {"e.yaml (--set):", "expected key=value, got \"env.cells\""}},
+      {"set_through_a_value", "e.yaml", "env:\n  cells: 20\n",
+       bay_bridge_env_with({"env.cells.x=1"}),
+       {"e.yaml (--set):", "env.cells.x: cells is not a section"}},
 
       // --- scenario YAML -------------------------------------------------------------------
       {"scenario_negative_length", "s.yaml",
@@ -375,40 +300,10 @@ const std::vector<Row>& rows() {
   return table;
 }
 
-// gtest prints a row by its name.
-void PrintTo(const Row& row, std::ostream* os) { *os << row.name; }
-
 class MalformedInput : public ::testing::TestWithParam<Row> {};
 
 TEST_P(MalformedInput, IsAnInputErrorNamingWhatWasExpected) {
-  const Row& row = GetParam();
-  const fs::path dir = scratch() / row.name;
-  fs::create_directories(dir);
-  const std::string path = (dir / row.file).string();
-  std::ofstream(path, std::ios::binary) << row.text;
-  if (row.aux_file) std::ofstream(dir / row.aux_file, std::ios::binary) << row.aux_text;
-
-  // Relative paths inside an env section (painter's target_file) are taken from the cwd.
-  const fs::path cwd = fs::current_path();
-  fs::current_path(dir);
-  std::string message;
-  bool input_error = false;
-  try {
-    row.load(path);
-  } catch (const InputError& e) {
-    input_error = true;
-    message = e.what();
-  } catch (const std::exception& e) {
-    message = std::string("another exception: ") + e.what();
-  }
-  fs::current_path(cwd);
-
-  ASSERT_TRUE(input_error) << (message.empty() ? "accepted without error" : message);
-  if (row.names_file) {
-    EXPECT_EQ(message.rfind(path, 0), 0u) << message;
-  }
-  for (const std::string& part : row.expect)
-    EXPECT_NE(message.find(part), std::string::npos) << "missing \"" << part << "\" in\n" << message;
+  lwrl::testing::expect_input_error(GetParam(), scratch());
 }
 
 TEST(MalformedInputTable, CoversEveryFormat) {

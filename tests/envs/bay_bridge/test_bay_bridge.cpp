@@ -1,6 +1,7 @@
 // BayBridge env: defaults from `type: bay_bridge`, vehicle conservation through queue and
-// bridge at every step (against the closed-form arrivals), density bounds, clipping to bounds and to the queue, NaN rejection, determinism, the
-// CFL check of the configuration, and a feed-forward control that tracks z(t) (well-posedness).
+// bridge at every step (against the closed-form arrivals), density bounds, clipping to bounds
+// and to the queue, NaN rejection, determinism, the CFL check of the configuration, and a
+// feed-forward control that tracks z(t) (well-posedness).
 #include <gtest/gtest.h>
 
 #include "tests/support/test_support.hpp"
@@ -49,8 +50,9 @@ TEST(BayBridge, ConservesVehiclesEveryStepWithAccidentsAndRandomActions) {
   // Without noise the arrivals of a decision are known in closed form, a(t) = max(0, 7000 +
   // 1500 sin(2 pi t / 1200)) veh/h over 10 s, and every step balances exactly:
   //   a(t) x 10 s = change of the queue + change of the vehicles on the bridge + vehicles out.
-  auto cfg = from_yaml("env:\n  arrival_noise_vph: 0\n  accidents: {enabled: true, rate_per_h: 30}\n"
-                       "  road: {cell_spread: 0.1}\n");
+  auto cfg = from_yaml(
+      "env:\n  arrival_noise_vph: 0\n  accidents: {enabled: true, rate_per_h: 30}\n"
+      "  road: {cell_spread: 0.1}\n");
   BayBridge env(cfg);
   std::vector<float> obs(env.spec().obs_size()), act(1);
   Rng rng(7);
@@ -65,7 +67,10 @@ TEST(BayBridge, ConservesVehiclesEveryStepWithAccidentsAndRandomActions) {
           std::max(0.0, 7000 + 1500 * std::sin(6.283185307179586 * k * 10.0 / 1200)) * 10 / 3600;
       act[0] = static_cast<float>(rng.uniform(-2000, 14000));  // includes out-of-bound values
       const auto r = env.step(act, obs);
-      for (double d : env.densities()) { max_rho = std::max(max_rho, d); min_rho = std::min(min_rho, d); }
+      for (double d : env.densities()) {
+        max_rho = std::max(max_rho, d);
+        min_rho = std::min(min_rho, d);
+      }
       ASSERT_GE(env.queue_veh(), 0.0);
       const auto m = env.metrics();
       const double dq = env.queue_veh() - queue, dn = on_the_bridge(env) - road,

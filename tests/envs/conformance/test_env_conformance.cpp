@@ -41,8 +41,8 @@ const std::map<std::string, std::string>& cheap_settings() {
   static const std::map<std::string, std::string> m = [] {
     std::ofstream(scratch().file("tiny.yaml")) << kTinyCorridor;
     return std::map<std::string, std::string>{
-        {"freeway", "  scenario: " + scratch().file("tiny.yaml") +
-                        "\n  warmup_s: 64\n  duration_s: 640\n"}};
+        {"freeway",
+         "  scenario: " + scratch().file("tiny.yaml") + "\n  warmup_s: 64\n  duration_s: 640\n"}};
   }();
   return m;
 }
@@ -118,7 +118,8 @@ TEST_P(EnvConformance, SpecShapesAndBounds) {
     EXPECT_EQ(b->size(), n) << b->describe();
     ASSERT_EQ(b->low.size(), n) << b->describe();
     ASSERT_EQ(b->high.size(), n) << b->describe();
-    for (std::size_t i = 0; i < n; ++i) EXPECT_LE(b->low[i], b->high[i]) << b->describe() << " " << i;
+    for (std::size_t i = 0; i < n; ++i)
+      EXPECT_LE(b->low[i], b->high[i]) << b->describe() << " " << i;
   }
   EXPECT_GT(s.act_size(), 0u);
   for (std::size_t i = 0; i < s.act_size(); ++i) {  // a bounded action box: step() clips into it
@@ -173,7 +174,7 @@ TEST_P(EnvConformance, ResetIsDeterministicPerSeed) {
   const Episode first = run_episode(*a, 7, 3);
   EXPECT_EQ(run_episode(*b, 7, 3).obs, first.obs);  // another instance
   run_episode(*a, 8, 4);                            // another episode in between
-  const Episode again = run_episode(*a, 7, 3);     // the same instance, reset again
+  const Episode again = run_episode(*a, 7, 3);      // the same instance, reset again
   EXPECT_EQ(again.obs, first.obs);
   EXPECT_EQ(again.rewards, first.rewards);
 }

@@ -19,6 +19,7 @@ UpdateStats PpoPenalty::update(GaussianPolicy& policy, const UpdateData& data) {
   }
   double loss_after = loss_before, kl = 0.0;
   int tries = 0;  // L-BFGS runs made
+  bool kept = false;
   while (tries < cfg_.max_penalty_itr) {
     ++tries;
     set_flat_params(params, theta0);
@@ -41,18 +42,21 @@ UpdateStats PpoPenalty::update(GaussianPolicy& policy, const UpdateData& data) {
       loss_after = s.total(surrogate_loss(policy, d, data, cfg_.entropy_coef).item<double>());
       kl = s.total(mean_kl(data.old_dist, d, s).item<double>());
     }
-    const bool ok = std::isfinite(loss_after) && std::isfinite(kl) && kl <= cfg_.step_size;
-    if (ok || beta_ >= cfg_.max_penalty) break;
+    kept = std::isfinite(loss_after) && std::isfinite(kl) && kl <= cfg_.step_size;
+    // Double beta only for another try: the reported penalty is the one the last try used.
+    if (kept || beta_ >= cfg_.max_penalty || tries == cfg_.max_penalty_itr) break;
     beta_ = std::min(beta_ * 2.0, cfg_.max_penalty);
   }
-  if (!std::isfinite(loss_after) || !std::isfinite(kl) || kl > cfg_.step_size) {
-    // No penalty kept the step inside the bound: keep the old parameters.
+  const double used_beta = beta_;
+  if (!kept) {
+    // No penalty kept the step inside the bound: keep the old parameters, and beta (too small
+    // for this batch) is not lowered.
     set_flat_params(params, theta0);
     loss_after = loss_before;
     kl = 0.0;
+  } else if (kl < cfg_.step_size / 2) {
+    beta_ = std::max(beta_ / 2.0, cfg_.min_penalty);
   }
-  const double used_beta = beta_;
-  if (kl < cfg_.step_size / 2) beta_ = std::max(beta_ / 2.0, cfg_.min_penalty);
   return {{"LossBefore", loss_before}, {"LossAfter", loss_after},
           {"dLoss", loss_before - loss_after}, {"MeanKL", kl},
           {"Penalty", used_beta}, {"PenaltyTries", static_cast<double>(tries)}};

@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <limits>
+#include <tuple>
 
 #include "algos/flat_params.hpp"
 #include "algos/npo.hpp"
@@ -112,28 +113,53 @@ TEST(Trpo, RejectedStepRestoresTheOldParameters) {
       << k.at("LossAfter") << " vs " << k.at("LossBefore");
 }
 
-// TNPG as garage defines it: one natural step (max_backtracks 1), kept only when it improves
-// the surrogate within the KL bound; accept_violation keeps a finite failing step.
+// TNPG as garage defines it: one natural step (max_backtracks 1), kept exactly when it improves
+// the surrogate within the KL bound (measured here on the step taken with accept_violation);
+// accept_violation keeps a finite failing step.
 TEST(Tnpg, FollowsGarageOneStepKeptOnlyWhenItImproves) {
   torch::set_num_threads(1);
   const EnvSpec spec = tiny_spec(2, 1);
-  const Config c = Config::from_string("algo:\n  name: tnpg\n  step_size: 10000\n", "t.yaml");
+  const Config c = Config::from_string("algo:\n  name: tnpg\n", "t.yaml");
   const AlgoConfig tnpg_cfg = AlgoConfig::read(c.section("algo"));
   ASSERT_EQ(tnpg_cfg.max_backtracks, 1);
-  GaussianPolicy policy = tiny_policy(spec);
-  const torch::Tensor theta0 = get_flat_params(policy->trainable_parameters());
-  Npo tnpg(tnpg_cfg);
-  const UpdateStats s = tnpg.update(policy, overshooting_batch(policy));
-  EXPECT_EQ(s.at("StepAccepted"), 0.0);
-  EXPECT_TRUE(torch::equal(theta0, get_flat_params(policy->trainable_parameters())));
-  // A small natural step improves and is kept.
-  GaussianPolicy p2 = tiny_policy(spec);
-  AlgoConfig small = tnpg_cfg;
-  small.step_size = 1e-3;
-  Npo tnpg2(small);
-  const UpdateStats s2 = tnpg2.update(p2, tiny_batch(p2));
-  EXPECT_EQ(s2.at("StepAccepted"), 1.0);
-  EXPECT_LT(s2.at("LossAfter"), s2.at("LossBefore"));
+  ASSERT_FALSE(tnpg_cfg.accept_violation);
+  int accepted = 0, rejected = 0;
+  // (step_size, damping, advantages of one sign): a damped small step, an undamped one, and
+  // an overshooting one.
+  for (const auto& [delta, damping, one_sign] :
+       {std::tuple{1e-3, 0.1, false}, std::tuple{1e-2, 1e-5, false}, std::tuple{1e4, 1e-5, true}}) {
+    AlgoConfig cfg = tnpg_cfg;
+    cfg.step_size = delta;
+    cfg.cg_damping = damping;
+    GaussianPolicy probe = tiny_policy(spec);
+    const UpdateData d = one_sign ? overshooting_batch(probe) : tiny_batch(probe);
+    const torch::Tensor theta0 = get_flat_params(probe->trainable_parameters());
+    double loss0;
+    {
+      torch::NoGradGuard g;
+      loss0 = surrogate_loss(probe, probe->dist(d.obs), d, 0.0).item<double>();
+    }
+    AlgoConfig take = cfg;
+    take.accept_violation = true;
+    Npo(take).update(probe, d);  // the natural step, kept whatever it does
+    const torch::Tensor stepped = get_flat_params(probe->trainable_parameters());
+    double loss1, kl1;
+    {
+      torch::NoGradGuard g;
+      const GaussianDist after = probe->dist(d.obs);
+      loss1 = surrogate_loss(probe, after, d, 0.0).item<double>();
+      kl1 = mean_kl(d.old_dist, after).item<double>();
+    }
+    const bool improves = std::isfinite(loss1) && std::isfinite(kl1) && loss1 < loss0 && kl1 <= delta;
+    GaussianPolicy policy = tiny_policy(spec);
+    const UpdateStats s = Npo(cfg).update(policy, d);
+    const torch::Tensor theta = get_flat_params(policy->trainable_parameters());
+    EXPECT_EQ(s.at("StepAccepted"), improves ? 1.0 : 0.0) << "delta " << delta;
+    EXPECT_TRUE(torch::equal(theta, improves ? stepped : theta0)) << "delta " << delta;
+    (improves ? accepted : rejected)++;
+  }
+  EXPECT_GT(accepted, 0);  // both branches were exercised
+  EXPECT_GT(rejected, 0);
 }
 
 TEST(Npo, NonFiniteStepIsRejectedEvenWithAcceptViolation) {

@@ -112,13 +112,18 @@ TEST(PpoPenalty, CountsTheTriesItMade) {
   const UpdateStats s = ppo.update(policy, d);
   EXPECT_EQ(s.at("PenaltyTries"), 3.0);
   EXPECT_EQ(s.at("Penalty"), 4.0);  // 1 -> 2 -> 4: doubled after each failed try but the last
+  EXPECT_EQ(ppo.penalty(), 4.0);    // a failed update does not lower beta for the next one
+  EXPECT_EQ(s.at("MeanKL"), 0.0);
   EXPECT_TRUE(torch::equal(theta0, get_flat_params(policy->trainable_parameters())));
-  // One try that succeeds counts one.
+  // A first try that succeeds counts one.
   GaussianPolicy p2 = tiny_policy(spec);
   AlgoConfig ok = cfg;
   ok.step_size = 0.05;
+  ok.initial_penalty = 1e3;  // a penalty this large keeps the first L-BFGS run inside the bound
   PpoPenalty ppo2(ok);
-  EXPECT_EQ(ppo2.update(p2, tiny_batch(p2)).at("PenaltyTries"), 1.0);
+  const UpdateStats s2 = ppo2.update(p2, tiny_batch(p2));
+  EXPECT_EQ(s2.at("PenaltyTries"), 1.0);
+  EXPECT_GT(s2.at("MeanKL"), 0.0);
 }
 
 // One epoch of one minibatch is one Adam step from zero moments: theta - lr g / (|g| + eps)

@@ -1,11 +1,13 @@
-// Malformed inputs across every torch-free input path: experiment-like YAML through
-// lwrl::Config (and --set overrides), scenario YAML, BeATS XML, CSV profiles, PGM / CSV target
-// images, and the bay_bridge / painter / freeway env sections. Each row is written to a scratch
-// folder from the string literals below and loaded; it must fail with an lwrl::InputError whose
+// Malformed inputs across every torch-free input path: YAML through lwrl::Config (and --set
+// overrides) into the real bay_bridge reader, scenario YAML, BeATS XML, CSV profiles, PGM / CSV
+// target images, and the bay_bridge / painter / freeway env sections (the experiment files
+// themselves: tests/experiments/test_experiment_inputs.cpp). Each row is written to a scratch
+// folder and loaded; it must fail with an lwrl::InputError whose
 // message names the file and the key / element and says what was expected. Any other exception
 // (or none) fails the row.
 #include <gtest/gtest.h>
 
+#include "tests/support/malformed_rows.hpp"
 #include "tests/support/test_support.hpp"
 
 #include <unistd.h>
@@ -40,30 +42,19 @@ fs::path scratch() {
 
 using Loader = std::function<void(const std::string& path)>;
 
-// An experiment-like schema, read as a component would read it.
-void read_experiment(const Config& c) {
-  c.require<std::string>("name");
-  c.get<uint64_t>("seed", 0);
-  c.get<int>("iterations", 100, at_least(1));
-  const Config algo = c.section("algo");
-  algo.choice("name", "trpo", {"trpo", "ppo", "vpg"});
-  algo.get<double>("step_size", 0.01, positive());
-  algo.get<double>("discount", 0.99, probability());
-  c.optional_section("policy").get<std::vector<int>>("hidden", {32, 32}, at_least(1));
-  c.finish();
-}
-void experiment(const std::string& p) { read_experiment(Config::load_file(p)); }
-Loader experiment_with(std::vector<std::string> overrides) {
-  return [overrides](const std::string& p) { read_experiment(Config::load_file(p, overrides)); };
-}
 void scenario(const std::string& p) { load_scenario_yaml(p); }
 void beats(const std::string& p) { import_beats(p); }
 void csv(const std::string& p) { read_csv(p); }
 void image(const std::string& p) { painter::load_target_image(p); }
-void bay_bridge_env(const std::string& p) {
-  const Config c = Config::load_file(p);
+void bay_bridge_env_from(const Config& c) {
   BayBridge env(BayBridgeConfig::read(c.section("env")));
   c.finish();
+}
+void bay_bridge_env(const std::string& p) { bay_bridge_env_from(Config::load_file(p)); }
+Loader bay_bridge_env_with(std::vector<std::string> overrides) {
+  return [overrides](const std::string& p) {
+    bay_bridge_env_from(Config::load_file(p, overrides));
+  };
 }
 void painter_env(const std::string& p) {
   const Config c = Config::load_file(p);
@@ -77,16 +68,7 @@ void freeway_env(const std::string& p) {
   Freeway env(fc, builtin_i210e());
 }
 
-struct Row {
-  const char* name;
-  const char* file;      // written in the scratch folder
-  std::string text;      // may hold NUL bytes
-  Loader load;
-  std::vector<std::string> expect;  // substrings of the message (besides the file name)
-  const char* aux_file = nullptr;   // a second file the first one refers to
-  const char* aux_text = nullptr;
-  bool names_file = true;           // the message starts with the file's path
-};
+using Row = lwrl::testing::MalformedRow;
 
 // A valid corridor for the scenario rows to break: 2 cells of 200 m (CFL: 100 km/h x 4 s =
 // 111 m), one on-ramp into cell 1, one off-ramp from cell 0.
@@ -113,36 +95,30 @@ struct Row {
 
 const std::vector<Row>& rows() {
   static const std::vector<Row> table = {
-      // --- experiment-like YAML through lwrl::Config -------------------------------------
-      {"yaml_syntax_error", "exp.yaml", "name: x\nalgo: {name: trpo\n", experiment,
-       {"exp.yaml:", "YAML syntax error"}},
-      {"yaml_wrong_type", "exp.yaml", "name: x\niterations: many\nalgo: {}\n", experiment,
-       {"exp.yaml:2:", "iterations: expected an integer >= 1, got \"many\""}},
-      {"yaml_out_of_range", "exp.yaml", "name: x\nalgo:\n  discount: 1.5\n", experiment,
-       {"exp.yaml:3:", "algo.discount: expected a number in [0, 1], got \"1.5\""}},
-      {"yaml_unknown_key", "exp.yaml", "name: x\nalgo: {}\nitrations: 5\n", experiment,
-       {"exp.yaml:3:", "itrations: unknown key"}},
-      {"yaml_missing_key", "exp.yaml", "algo: {name: ppo}\n", experiment,
-       {"name: missing required key (expected a string)"}},
-      {"yaml_missing_section", "exp.yaml", "name: x\n", experiment,
-       {"algo: missing required section"}},
-      {"yaml_bad_choice", "exp.yaml", "name: x\nalgo: {name: sac}\n", experiment,
-       {"exp.yaml:2:", "algo.name: expected one of trpo, ppo, vpg, got \"sac\""}},
-      {"yaml_bad_list_item", "exp.yaml", "name: x\nalgo: {}\npolicy: {hidden: [32, x]}\n",
-       experiment, {"exp.yaml:3:", "policy.hidden[1]: expected an integer >= 1, got \"x\""}},
-      {"yaml_section_expected", "exp.yaml", "name: x\nalgo: 3\n", experiment,
-       {"exp.yaml:2:", "algo: expected a section of keys, got \"3\""}},
-      {"yaml_top_level_list", "exp.yaml", "- name\n- algo\n", experiment,
-       {"exp.yaml:1:", "expected a mapping of keys at the top level"}},
-      {"yaml_list_as_key", "exp.yaml", "name: x\nalgo: {}\n? [a, b]\n: 1\n", experiment,
-       {"exp.yaml:3:", "top level: expected a key name, got a list as a key"}},
-      {"set_out_of_range", "exp.yaml", "name: x\nalgo: {step_size: 0.1}\n",
-       experiment_with({"algo.step_size=-1"}),
-       {"exp.yaml (--set):", "algo.step_size: expected a positive number, got \"-1\""}},
-      {"set_without_value", "exp.yaml", "name: x\nalgo: {}\n", experiment_with({"algo.step_size"}),
-       {"exp.yaml (--set):", "expected key=value, got \"algo.step_size\""}},
-      {"set_through_a_value", "exp.yaml", "name: x\nalgo: {}\n", experiment_with({"name.x=1"}),
-       {"exp.yaml (--set):", "name is not a section"}},
+      // --- YAML through lwrl::Config (and --set overrides) into a real reader ------------
+      {"yaml_syntax_error", "e.yaml", "env:\n  cells: [20\n", bay_bridge_env,
+       {"e.yaml:", "YAML syntax error"}},
+      {"yaml_wrong_type", "e.yaml", "env:\n  type: bay_bridge\n  horizon: many\n", bay_bridge_env,
+       {"e.yaml:3:", "env.horizon: expected an integer >= 1, got \"many\""}},
+      {"yaml_unknown_key", "e.yaml", "env:\n  type: bay_bridge\nextra: 5\n", bay_bridge_env,
+       {"e.yaml:3:", "extra: unknown key"}},
+      {"yaml_missing_section", "e.yaml", "name: x\n", bay_bridge_env,
+       {"env: missing required section"}},
+      {"yaml_bad_choice", "e.yaml", "env:\n  target_shape: square\n", bay_bridge_env,
+       {"e.yaml:2:", "env.target_shape: expected one of sine, step, constant, got \"square\""}},
+      {"yaml_section_expected", "e.yaml", "env: 3\n", bay_bridge_env,
+       {"e.yaml:1:", "env: expected a section of keys, got \"3\""}},
+      {"yaml_top_level_list", "e.yaml", "- env\n", bay_bridge_env,
+       {"e.yaml:1:", "expected a mapping of keys at the top level"}},
+      {"yaml_list_as_key", "e.yaml", "env: {}\n? [a, b]\n: 1\n", bay_bridge_env,
+       {"e.yaml:2:", "top level: expected a key name, got a list as a key"}},
+      {"set_out_of_range", "e.yaml", "env: {}\n", bay_bridge_env_with({"env.cells=0"}),
+       {"e.yaml (--set):", "env.cells: expected an integer >= 1, got \"0\""}},
+      {"set_without_value", "e.yaml", "env: {}\n", bay_bridge_env_with({"env.cells"}),
+       {"e.yaml (--set):", "expected key=value, got \"env.cells\""}},
+      {"set_through_a_value", "e.yaml", "env:\n  cells: 20\n",
+       bay_bridge_env_with({"env.cells.x=1"}),
+       {"e.yaml (--set):", "env.cells.x: cells is not a section"}},
 
       // --- scenario YAML -------------------------------------------------------------------
       {"scenario_negative_length", "s.yaml",
@@ -324,40 +300,10 @@ const std::vector<Row>& rows() {
   return table;
 }
 
-// gtest prints a row by its name.
-void PrintTo(const Row& row, std::ostream* os) { *os << row.name; }
-
 class MalformedInput : public ::testing::TestWithParam<Row> {};
 
 TEST_P(MalformedInput, IsAnInputErrorNamingWhatWasExpected) {
-  const Row& row = GetParam();
-  const fs::path dir = scratch() / row.name;
-  fs::create_directories(dir);
-  const std::string path = (dir / row.file).string();
-  std::ofstream(path, std::ios::binary) << row.text;
-  if (row.aux_file) std::ofstream(dir / row.aux_file, std::ios::binary) << row.aux_text;
-
-  // Relative paths inside an env section (painter's target_file) are taken from the cwd.
-  const fs::path cwd = fs::current_path();
-  fs::current_path(dir);
-  std::string message;
-  bool input_error = false;
-  try {
-    row.load(path);
-  } catch (const InputError& e) {
-    input_error = true;
-    message = e.what();
-  } catch (const std::exception& e) {
-    message = std::string("another exception: ") + e.what();
-  }
-  fs::current_path(cwd);
-
-  ASSERT_TRUE(input_error) << (message.empty() ? "accepted without error" : message);
-  if (row.names_file) {
-    EXPECT_EQ(message.rfind(path, 0), 0u) << message;
-  }
-  for (const std::string& part : row.expect)
-    EXPECT_NE(message.find(part), std::string::npos) << "missing \"" << part << "\" in\n" << message;
+  lwrl::testing::expect_input_error(GetParam(), scratch());
 }
 
 TEST(MalformedInputTable, CoversEveryFormat) {

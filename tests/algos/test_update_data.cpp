@@ -2,6 +2,7 @@
 // Sampler recorded, not a re-evaluation of the policy after its normaliser moved.
 #include <gtest/gtest.h>
 
+#include "algos/algorithm.hpp"
 #include "algos/sampler.hpp"
 #include "core/vec_env.hpp"
 #include "envs/pendulum/pendulum.hpp"

@@ -26,3 +26,18 @@ function(lwrl_test name)
   add_test(NAME ${name} COMMAND ${name})
   set_tests_properties(${name} PROPERTIES ENVIRONMENT "LWRL_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
 endfunction()
+
+# Registers the env types of library `target` (docs/adding_an_environment.md):
+#   lwrl_register_env(lwrl_pendulum register_pendulum.cpp)
+# The sources hold LWRL_REGISTER_ENV lines (envs/registry.hpp). They are compiled as an object
+# library whose object files lwrl_envs hands, through $<TARGET_OBJECTS>, to the link line of
+# every program that links it: object files on a link line are always linked in full, so the
+# static registrars run, whereas in a static archive nothing would reference them and the
+# linker would drop them. CMake lists each object once per link line.
+function(lwrl_register_env target)
+  set(obj ${target}_registration)
+  add_library(${obj} OBJECT ${ARGN})
+  target_link_libraries(${obj} PRIVATE ${target})
+  lwrl_warnings(${obj})
+  target_link_libraries(lwrl_envs INTERFACE $<TARGET_OBJECTS:${obj}> ${target})
+endfunction()

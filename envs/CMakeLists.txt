@@ -1,17 +1,14 @@
-# envs: torch-free simulators and environments, a library per subfolder.
-foreach(d lwr bay_bridge painter scenario ctm freeway pendulum)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${d}/CMakeLists.txt)
+# envs: torch-free simulators and environments, a library per subfolder. Every subfolder with a
+# CMakeLists.txt is added, so a new environment is a new folder (docs/adding_an_environment.md).
+# lwrl_envs is the registry; each env folder registers its types with lwrl_register_env
+# (cmake/lwrl.cmake), which also makes lwrl_envs link that env's library.
+add_library(lwrl_envs STATIC registry.cpp)
+target_link_libraries(lwrl_envs PUBLIC lwrl_core)
+lwrl_warnings(lwrl_envs)
+
+file(GLOB lwrl_env_dirs LIST_DIRECTORIES true CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*)
+foreach(d ${lwrl_env_dirs})
+  if(IS_DIRECTORY ${d} AND EXISTS ${d}/CMakeLists.txt)
     add_subdirectory(${d})
   endif()
 endforeach()
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/registry.cpp)
-  add_library(lwrl_envs STATIC registry.cpp)
-  target_link_libraries(lwrl_envs PUBLIC lwrl_core)
-  foreach(l lwrl_lwr lwrl_bay_bridge lwrl_painter lwrl_scenario lwrl_ctm lwrl_freeway lwrl_pendulum)
-    if(TARGET ${l})
-      target_link_libraries(lwrl_envs PUBLIC ${l})
-    endif()
-  endforeach()
-  lwrl_warnings(lwrl_envs)
-endif()
-target_compile_definitions(lwrl_envs PRIVATE LWRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -3,9 +3,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
+#include <mutex>
+#include <set>
 
 #include "core/error.hpp"
+#include "core/log.hpp"
 
 namespace lwrl {
 namespace {
@@ -26,7 +30,7 @@ FreewayConfig FreewayConfig::read(const Config& env) {
   c.scenario = env.get<std::string>("scenario", c.scenario);
   c.scenario_base_dir = env.get<std::string>("scenario_base_dir", c.scenario_base_dir);
   c.start_s = env.get<double>("start_s", c.start_s, between(0, 7 * 86400.0));
-  c.warmup_s = env.get<double>("warmup_s", c.warmup_s, non_negative());
+  if (auto w = env.maybe<double>("warmup_s", non_negative())) c.warmup_s = *w;
   c.duration_s = env.get<double>("duration_s", c.duration_s, positive());
   c.decision_dt_s = env.get<double>("decision_dt_s", c.decision_dt_s, positive());
   c.r_min_vph = scalar_or_list(env, "r_min_vph");
@@ -95,6 +99,41 @@ Freeway::Freeway(const FreewayConfig& config, Scenario scenario)
     to_vpmpl_[i] = kMetersPerMile / (c.length_m * c.lanes);
   }
   for (const OffRamp& r : scenario_.off_ramps) offramp_flag_[r.cell] = 1.f;
+  choose_warmup();
+}
+
+// The warm-up (see FreewayConfig::warmup_s) and a sentence saying what it is.
+void Freeway::choose_warmup() {
+  auto clock = [](double t) {
+    const long s = std::lround(t);
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%02ld:%02ld:%02ld", s / 3600, s / 60 % 60, s % 60);
+    return std::string(buf);
+  };
+  const double day = scenario_.day_start_s;
+  std::string why;
+  if (std::isfinite(config_.warmup_s)) {
+    warmup_s_ = config_.warmup_s;
+    why = "env.warmup_s";
+  } else if (std::isfinite(day) && day <= config_.start_s) {
+    warmup_s_ = config_.start_s - day;
+    from_initial_ = !scenario_.initial_vehicles.empty();
+    why = from_initial_ ? "the scenario's initial densities" : "the start of the scenario's demand";
+  } else {
+    warmup_s_ = FreewayConfig::kDefaultWarmup_s;
+    why = std::isfinite(day) ? "the scenario's day starts after the control period"
+                             : "the scenario gives no day start";
+  }
+  initial_note_ = "control period from " + clock(config_.start_s) + ": the network is simulated "
+                  "unmetered from " + clock(config_.start_s - warmup_s_) + " (" + why + "), " +
+                  (from_initial_ ? "from the scenario's initial densities"
+                                 : "from an empty network");
+  // Logged once per process and sentence (a VecEnv builds many copies of one env).
+  static std::mutex mu;
+  static std::set<std::string> said;
+  const std::string line = "freeway '" + scenario_.name + "': " + initial_note_;
+  std::lock_guard<std::mutex> lock(mu);
+  if (said.insert(line).second) log().info("{}", line);
 }
 
 void Freeway::advance(double seconds, bool metered) {
@@ -113,8 +152,12 @@ void Freeway::reset(uint64_t seed, span<float> obs) {
   for (double& f : factors_) f = sd > 0 ? std::exp(sd * (day + rng_.normal())) : 1.0;
   ctm_.set_demand_factors(factors_);
   ctm_.reset();
-  t_s_ = config_.start_s - config_.warmup_s;
-  advance(config_.warmup_s, false);  // warm-up without metering
+  if (from_initial_) {
+    const std::vector<double> no_queues(scenario_.on_ramps.size(), 0.0);
+    ctm_.set_state(scenario_.initial_vehicles, no_queues);
+  }
+  t_s_ = config_.start_s - warmup_s_;
+  advance(warmup_s_, false);  // warm-up without metering
   start_totals_ = ctm_.totals();
   steps_ = 0;
   std::fill(applied_.begin(), applied_.end(), 0.0);

@@ -5,7 +5,11 @@
 // rate (veh/h) per metered on-ramp in [r_min, r_max], a decision every 32 s, a 4 h episode from
 // 12:00 after a 30 min unmetered warm-up, reward = vehicles that left the network in the last
 // decision interval / reward_scale (option: minus vht_weight x the vehicle-hours of that
-// interval).
+// interval). The day starts where the scenario starts it (BeATS simulates from the start of
+// its demand profiles, or from its initial densities): the network is simulated unmetered
+// from Scenario::day_start_s (with its initial_vehicles) up to the control period, at every
+// reset; a scenario without a day start warms up for 30 min from an empty network.
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -22,7 +26,11 @@ struct FreewayConfig {
   std::string scenario = "i210e";     // "i210e", a scenario .yaml or a BeATS .xml
   std::string scenario_base_dir = ".";
   double start_s = 12.0 * 3600;       // control period start (time of day)
-  double warmup_s = 1800;             // unmetered warm-up before start_s, from an empty network
+  // Unmetered warm-up before start_s. NaN (default): from the scenario's day_start_s (and its
+  // initial vehicles), or kDefaultWarmup_s from an empty network when it has none; a number:
+  // that long from an empty network.
+  double warmup_s = std::numeric_limits<double>::quiet_NaN();
+  static constexpr double kDefaultWarmup_s = 1800;
   double duration_s = 4.0 * 3600;
   double decision_dt_s = 32;          // a multiple of the scenario's sim_dt_s
   std::vector<double> r_min_vph;      // per metered ramp; empty: 180 veh/h everywhere
@@ -56,11 +64,16 @@ class Freeway : public Env {
   // Index (in scenario().on_ramps) of the on-ramp of each action element.
   const std::vector<int>& metered_ramps() const { return metered_; }
   double time_s() const { return t_s_; }  // time of day now
+  // How the control period's initial state is obtained (warm-up start, length, initial state).
+  const std::string& initial_state_note() const { return initial_note_; }
+  double warmup_s() const { return warmup_s_; }
+  bool starts_from_initial_vehicles() const { return from_initial_; }
   // The rate applied to each action element during the last decision (veh/h).
   span<const double> applied_rate_vph() const { return applied_; }
 
  private:
   void write_obs(span<float> obs);
+  void choose_warmup();
   void advance(double seconds, bool metered);
 
   FreewayConfig config_;
@@ -76,6 +89,9 @@ class Freeway : public Env {
   Rng rng_;
   CtmTotals start_totals_;
   double t_s_ = 0;
+  double warmup_s_ = FreewayConfig::kDefaultWarmup_s;
+  bool from_initial_ = false;   // reset() starts from scenario_.initial_vehicles
+  std::string initial_note_;
   int steps_ = 0, sim_per_decision_ = 8;
 };
 

@@ -1,8 +1,10 @@
-// BeATS XML -> Scenario (REFERENCE.md items 3-4): the mainline is the chain of Freeway (and
-// Interconnect) links from its upstream end, re-gridded into cells (BeatsRegrid); each On-Ramp
-// merges into the cell downstream of its node, each Off-Ramp leaves the cell upstream of its
-// node; demands come from the ramp's own link or the Source link feeding it; unspecified split
-// ratios (-1) are filled so that the known ones plus the filled ones sum to 1.
+// BeATS XML -> Scenario: the mainline is the chain of Freeway (and
+// Interconnect) links from its upstream end, with the HOV links that run beside it merged in,
+// re-gridded into cells (BeatsRegrid); each On-Ramp merges into the cell downstream of its
+// node, each Off-Ramp leaves the cell upstream of its node; demands come from the ramp's own
+// link or the Source link feeding it; split ratios are normalised and filled as BeATS does
+// (beats_splits.hpp). What the freeway model cannot hold (street links, HOV links off the
+// mainline) is left out with a warning; what is meaningless is an InputError.
 #include "envs/scenario/beats_import.hpp"
 
 #include <algorithm>
@@ -11,6 +13,8 @@
 #include <sstream>
 
 #include "core/error.hpp"
+#include "core/log.hpp"
+#include "envs/scenario/beats_splits.hpp"
 #include "envs/scenario/beats_xml.hpp"
 #include "envs/scenario/regrid.hpp"
 #include "envs/scenario/validate.hpp"
@@ -18,22 +22,42 @@
 namespace lwrl {
 namespace {
 
-// BeATS defaults (REFERENCE.md item 3): vf 60 mph, w 20 mph, capacity 2400 veh/h/lane.
+// BeATS defaults: vf 60 mph, w 20 mph, capacity 2400 veh/h/lane.
 constexpr double kDefaultCapacity_vph = 2400.0;
 constexpr double kDefaultFreeFlow_kph = 60 * 1.609344;
 constexpr double kDefaultCongestion_kph = 20 * 1.609344;
 
-std::string join_ids(const std::vector<const BeatsLink*>& links) {
+std::string join_ids(const std::vector<const BeatsLink*>& links, std::size_t at_most = 8) {
   std::string s;
-  for (std::size_t i = 0; i < links.size(); ++i) s += (i ? ", " : "") + links[i]->id;
+  for (std::size_t i = 0; i < links.size() && i < at_most; ++i) s += (i ? ", " : "") + links[i]->id;
+  if (links.size() > at_most) s += ", ... (" + std::to_string(links.size()) + " in all)";
   return s;
 }
 
-bool is_mainline(const BeatsLink& l) { return l.type == "Freeway" || l.type == "Interconnect"; }
+bool is_mainline(const BeatsLink& l) {
+  return l.type == LinkType::Freeway || l.type == LinkType::Interconnect;
+}
+
+// a + b on a common grid (the finer step, from the earlier start to the later end).
+Profile add_profiles(const Profile& a, const Profile& b) {
+  if (a.values.empty()) return b;
+  if (b.values.empty()) return a;
+  Profile p;
+  p.start_s = std::min(a.start_s, b.start_s);
+  p.dt_s = std::min(a.dt_s, b.dt_s);
+  const double end = std::max(a.start_s + a.dt_s * a.values.size(), b.start_s + b.dt_s * b.values.size());
+  const auto n = static_cast<std::size_t>(std::max(1.0, std::ceil((end - p.start_s) / p.dt_s - 1e-9)));
+  for (std::size_t k = 0; k < n; ++k) {
+    const double t = p.start_s + (k + 0.5) * p.dt_s;
+    p.values.push_back(a.at(t) + b.at(t));
+  }
+  return p;
+}
 
 class Importer {
  public:
-  Importer(const BeatsNetwork& net, const BeatsImportOptions& opt) : net_(net), opt_(opt) {}
+  Importer(const BeatsNetwork& net, const BeatsImportOptions& opt)
+      : net_(net), opt_(opt), warnings_(net.warnings) {}
 
   Scenario run() {
     if (!(opt_.cell_length_m > 0) || !(opt_.sim_dt_s > 0))
@@ -42,11 +66,16 @@ class Importer {
     s.name = net_.name;
     s.sim_dt_s = opt_.sim_dt_s;
     find_chain();
+    classify_links();
     make_cells(s);
+    estimate_offramp_splits();
     attach_ramps(s);
+    initial_state(s);
     sort_ramps_by_cell(s);
+    summary_warnings();
     return s;
   }
+  const std::vector<std::string>& warnings() const { return warnings_; }
 
  private:
   [[noreturn]] void not_corridor(const std::string& why) const {
@@ -54,6 +83,16 @@ class Importer {
   }
   [[noreturn]] void fail(const BeatsLink& l, const std::string& msg) const {
     throw InputError(net_.at(l.line) + ": <link id=\"" + l.id + "\">: " + msg);
+  }
+  void warn(int line, const std::string& msg) { warnings_.push_back(net_.at(line) + ": " + msg); }
+
+  // What the file holds, by link type: "230 street links".
+  std::string type_counts() const {
+    std::map<std::string, int> n;
+    for (const BeatsLink& l : net_.links) ++n[link_type_name(l.type)];
+    std::string s;
+    for (const auto& [t, c] : n) s += (s.empty() ? "" : ", ") + std::to_string(c) + " " + t;
+    return s + " link(s)";
   }
 
   // The mainline: Freeway/Interconnect links, one chain without branches, merges or loops.
@@ -66,7 +105,11 @@ class Importer {
       out_of[l.begin_node].push_back(&l);
       into[l.end_node].push_back(&l);
     }
-    if (main.empty()) not_corridor("no Freeway links");
+    if (main.empty())
+      throw InputError(net_.file + ": not a freeway corridor: the freeway environment needs a "
+                       "mainline of Freeway links (one chain from an upstream to a downstream "
+                       "end) with on-ramps to meter and off-ramps; this file holds " +
+                       type_counts() + " and no Freeway link");
     for (const auto& [node, ls] : out_of)
       if (ls.size() > 1)
         not_corridor("the mainline branches at node " + node + " into Freeway links " +
@@ -99,9 +142,57 @@ class Importer {
     tail_node_ = chain_.back()->end_node;
   }
 
+  const BeatsFd* fd_of(const BeatsLink& l) const {
+    auto it = net_.fd.find(l.id);
+    return it == net_.fd.end() ? nullptr : &it->second;
+  }
+  double capacity_per_lane(const BeatsLink& l) const {
+    const BeatsFd* f = fd_of(l);
+    return f && !std::isnan(f->capacity_vph_per_lane) ? f->capacity_vph_per_lane : kDefaultCapacity_vph;
+  }
+
+  // HOV links beside the mainline are merged into it; links the freeway model has no place
+  // for (streets, HOV links elsewhere) are left out.
+  void classify_links() {
+    std::vector<const BeatsLink*> merged, dropped;
+    for (const BeatsLink& l : net_.links) {
+      if (l.type == LinkType::Hov) {
+        auto b = node_x_.find(l.begin_node), e = node_x_.find(l.end_node);
+        if (b != node_x_.end() && e != node_x_.end() && b->second < e->second) {
+          merged.push_back(&l);
+          merged_.insert(l.id);
+          for (std::size_t k = 0; k < chain_.size(); ++k) {
+            const double x0 = node_x_[chain_[k]->begin_node], x1 = node_x_[chain_[k]->end_node];
+            if (x0 >= b->second - 1e-9 && x1 <= e->second + 1e-9) hov_over_[k].push_back(&l);
+          }
+          continue;
+        }
+        dropped.push_back(&l);
+      } else if (l.type == LinkType::Street) {
+        dropped.push_back(&l);
+      } else {
+        continue;
+      }
+      dropped_.insert(l.id);
+    }
+    if (!merged.empty())
+      warn(merged.front()->line,
+           std::to_string(merged.size()) + " HOV link(s) run beside the mainline (" +
+               join_ids(merged) + "): merged into its cells, whose lanes and capacity are the "
+               "general-purpose and HOV ones together (the freeway model has one vehicle class)");
+    if (!dropped.empty())
+      warn(dropped.front()->line,
+           std::to_string(dropped.size()) + " link(s) are not part of the freeway corridor (" +
+               join_ids(dropped) + ": street links, or HOV links that do not run beside the "
+               "mainline): left out; split ratios into them go to the mainline and demand on "
+               "them is ignored");
+  }
+
   // The cell parameters of a mainline link from its fundamental diagram (BeATS defaults where
-  // the file gives none).
-  Cell link_cell(const BeatsLink& l) const {
+  // the file gives none), with the HOV lanes beside it added: lanes and capacity summed, the
+  // speeds of the general-purpose lanes.
+  Cell link_cell(std::size_t k) {
+    const BeatsLink& l = *chain_[k];
     Cell c;
     c.lanes = l.lanes;
     c.length_m = l.length_m;
@@ -110,30 +201,48 @@ class Importer {
     c.congestion_speed_kph = kDefaultCongestion_kph;
     c.jam_density_vpkm_per_lane = 0;
     c.capacity_drop = 0;
-    auto it = net_.fd.find(l.id);
-    if (it != net_.fd.end()) {
-      const BeatsFd& f = it->second;
-      if (!std::isnan(f.capacity_vph_per_lane)) c.capacity_vph_per_lane = f.capacity_vph_per_lane;
-      if (!std::isnan(f.free_flow_speed_kph)) c.free_flow_speed_kph = f.free_flow_speed_kph;
-      if (!std::isnan(f.congestion_speed_kph)) c.congestion_speed_kph = f.congestion_speed_kph;
-      if (!std::isnan(f.jam_density_vpkm_per_lane))
-        c.jam_density_vpkm_per_lane = f.jam_density_vpkm_per_lane;
+    if (const BeatsFd* f = fd_of(l)) {
+      if (!std::isnan(f->capacity_vph_per_lane)) c.capacity_vph_per_lane = f->capacity_vph_per_lane;
+      if (!std::isnan(f->free_flow_speed_kph)) c.free_flow_speed_kph = f->free_flow_speed_kph;
+      if (!std::isnan(f->congestion_speed_kph)) c.congestion_speed_kph = f->congestion_speed_kph;
+      if (!std::isnan(f->jam_density_vpkm_per_lane))
+        c.jam_density_vpkm_per_lane = f->jam_density_vpkm_per_lane;
       // BeATS gives the drop as a flow per lane; the Scenario as a fraction of capacity.
-      if (!std::isnan(f.capacity_drop_vph_per_lane) && c.capacity_vph_per_lane > 0)
-        c.capacity_drop = f.capacity_drop_vph_per_lane / c.capacity_vph_per_lane;
+      if (!std::isnan(f->capacity_drop_vph_per_lane) && c.capacity_vph_per_lane > 0)
+        c.capacity_drop = f->capacity_drop_vph_per_lane / c.capacity_vph_per_lane;
+    } else {
+      no_fd_.push_back(&l);
     }
+    auto hov = hov_over_.find(k);
+    if (hov == hov_over_.end()) return c;
+    double lanes = c.lanes, cap = c.capacity_vph_per_lane * c.lanes;
+    double jam = c.jam_density_vpkm_per_lane * c.lanes;
+    for (const BeatsLink* h : hov->second) {
+      const BeatsFd* f = fd_of(*h);
+      if (!f) no_fd_.push_back(h);
+      lanes += h->lanes;
+      cap += capacity_per_lane(*h) * h->lanes;
+      const double hj = f && !std::isnan(f->jam_density_vpkm_per_lane) ? f->jam_density_vpkm_per_lane
+                                                                       : c.jam_density_vpkm_per_lane;
+      jam += hj * h->lanes;
+    }
+    c.lanes = lanes;
+    c.capacity_vph_per_lane = cap / lanes;
+    if (c.jam_density_vpkm_per_lane > 0) c.jam_density_vpkm_per_lane = jam / lanes;
     return c;
   }
 
   void make_cells(Scenario& s) {
     std::vector<Cell> link_cells;
-    for (const BeatsLink* l : chain_) {
-      link_cells.push_back(link_cell(*l));
+    double fastest_kph = 0;
+    for (std::size_t k = 0; k < chain_.size(); ++k) {
+      link_cells.push_back(link_cell(k));
       // Checked on the link's own length; the cell length is checked below.
       Cell probe = link_cells.back();
       probe.length_m = std::numeric_limits<double>::max();
       const std::string problem = cell_problem(probe, opt_.sim_dt_s);
-      if (!problem.empty()) fail(*l, problem);
+      if (!problem.empty()) fail(*chain_[k], problem);
+      fastest_kph = std::max({fastest_kph, probe.free_flow_speed_kph, probe.congestion_speed_kph});
     }
     const double total_m = node_x_[tail_node_];
     double cells = 0;  // before any allocation: a length in the wrong unit must not OOM
@@ -154,11 +263,21 @@ class Importer {
       }
       node_boundary_[tail_node_] = static_cast<int>(s.cells.size());
     } else {
-      const double total = node_x_[tail_node_];
-      // Cells no longer than cell_length_m, and never fewer cells than the file has links.
-      const int n = std::max(static_cast<int>(chain_.size()),
-                             static_cast<int>(std::ceil(total / opt_.cell_length_m - 1e-9)));
-      dx_ = total / n;
+      // Cells no longer than cell_length_m and never fewer than the file has links, unless
+      // cells that short break the CFL condition (a vehicle crossing a cell in one step).
+      int n = static_cast<int>(cells);
+      const double cfl_m = fastest_kph / 3.6 * opt_.sim_dt_s;
+      const int n_cfl = static_cast<int>(std::floor(total_m / cfl_m * (1 + 1e-12)));
+      if (n > n_cfl && n_cfl >= 1) {
+        std::ostringstream os;
+        os << "the mainline (" << total_m << " m, " << chain_.size() << " links) re-gridded into "
+           << n_cfl << " cells of " << total_m / n_cfl << " m, not " << n
+           << ": shorter cells would break the CFL condition at " << fastest_kph
+           << " km/h and sim_dt_s " << opt_.sim_dt_s << " s";
+        warn(chain_.front()->line, os.str());
+        n = n_cfl;
+      }
+      dx_ = total_m / n;
       // Each cell takes the link that covers most of it (two pointers over the link ends).
       std::size_t k = 0;
       double link_begin = 0;
@@ -204,7 +323,7 @@ class Importer {
       ++found;
     }
     for (const BeatsLink& src : net_.links) {
-      if (src.type != "Source" || src.end_node != begin_node) continue;
+      if (src.type != LinkType::Source || src.end_node != begin_node) continue;
       auto it = net_.demand_vph.find(src.id);
       if (it == net_.demand_vph.end()) continue;
       p = it->second;
@@ -214,105 +333,114 @@ class Importer {
     return p;
   }
 
-  double ramp_capacity_vph(const BeatsLink& l, double fallback_per_lane) const {
-    auto it = net_.fd.find(l.id);
-    const double c = it != net_.fd.end() && !std::isnan(it->second.capacity_vph_per_lane)
-                         ? it->second.capacity_vph_per_lane
-                         : fallback_per_lane;
+  Profile mainline_demand() const {
+    Profile p = demand_into(*chain_.front(), head_node_);
+    for (const BeatsLink& h : net_.links)
+      if (merged_.count(h.id) && h.begin_node == head_node_ && net_.demand_vph.count(h.id))
+        p = add_profiles(p, net_.demand_vph.at(h.id));
+    return p;
+  }
+
+  double ramp_capacity_vph(const BeatsLink& l) {
+    if (!fd_of(l)) no_fd_.push_back(&l);
+    const double c = capacity_per_lane(l);
     if (!(c > 0)) fail(l, "ramp capacity must be positive");
     return c * l.lanes;
   }
 
-  // Off-ramp split at `node` from the mainline link entering it (REFERENCE.md item 3: -1 values
-  // are filled so that the known ones plus the filled ones sum to 1, shared equally among the
-  // unknown outputs; known ones summing to more than 1 are an error, to less than 1 with
-  // nothing to fill are normalised). Vehicle types are averaged.
-  Profile off_ramp_split(const BeatsLink& off, const std::string& node,
-                         const std::vector<std::string>& outputs) const {
-    const std::string link_in = into_node_link(node);
-    std::map<std::string, std::map<std::string, const BeatsSplit*>> by_type;  // type -> out
-    double start = 0, dt = 300;
-    bool have_time = false;
-    for (const BeatsSplit& sp : net_.splits) {
-      if (sp.node != node || sp.link_in != link_in) continue;
-      if (std::find(outputs.begin(), outputs.end(), sp.link_out) == outputs.end())
-        throw InputError(net_.at(sp.line) + ": <splitratio>: link_out " + sp.link_out +
-                         " is not a mainline or off-ramp output of node " + node);
-      if (have_time && (sp.start_s != start || sp.dt_s != dt))
-        throw InputError(net_.at(sp.line) + ": <splitratio>: split ratios at node " + node +
-                         " with different dt or start_time");
-      start = sp.start_s;
-      dt = sp.dt_s;
-      have_time = true;
-      by_type[sp.vehicle_type][sp.link_out] = &sp;
-    }
-    if (by_type.empty()) by_type[""];  // nothing given: all outputs to fill
-    std::size_t steps = 1;
-    for (const auto& [type, outs] : by_type)
-      for (const auto& [o, sp] : outs) steps = std::max(steps, sp->values.size());
-    auto value = [](const BeatsSplit* sp, std::size_t t) {
-      if (!sp) return -1.0;
-      return sp->values[std::min(t, sp->values.size() - 1)];
-    };
-    Profile p;
-    p.start_s = start;
-    p.dt_s = dt;
-    p.values.assign(steps, 0.0);
-    for (const auto& [type, outs] : by_type) {
-      for (std::size_t t = 0; t < steps; ++t) {
-        double known = 0;
-        int unknown = 0;
-        for (const std::string& o : outputs) {
-          auto it = outs.find(o);
-          const double v = value(it == outs.end() ? nullptr : it->second, t);
-          if (v < 0) ++unknown;
-          else known += v;
-        }
-        auto it = outs.find(off.id);
-        double mine = value(it == outs.end() ? nullptr : it->second, t);
-        if (known > 1 + 1e-6) {
-          std::ostringstream os;
-          os << net_.file << ": node " << node << ": split ratios from link " << link_in
-             << " sum to " << known << " > 1 at step " << t;
-          throw InputError(os.str());
-        }
-        if (mine < 0) {
-          mine = std::max(0.0, 1 - known) / unknown;
-        } else if (unknown == 0) {
-          if (!(known > 0))
-            throw InputError(net_.file + ": node " + node + ": split ratios from link " +
-                             link_in + " are all 0 at step " + std::to_string(t));
-          mine /= known;
-        }
-        p.values[t] += std::min(1.0, mine) / by_type.size();
-      }
-    }
-    return p;
+  std::vector<const BeatsLink*> links_from(const std::string& node) const {
+    std::vector<const BeatsLink*> out;
+    for (const BeatsLink& l : net_.links)
+      if (l.begin_node == node && l.type != LinkType::Source) out.push_back(&l);
+    return out;
   }
 
-  std::string into_node_link(const std::string& node) const {
-    for (const BeatsLink* l : chain_)
-      if (l->end_node == node) return l->id;
-    return "";
+  // Split ratios at an off-ramp node: the mainline inputs are the Freeway link and the merged
+  // HOV links entering it; the outputs every link leaving it.
+  NodeSplits splits_at(const std::string& node, int line) {
+    std::vector<NodeLink> inputs, outputs;
+    for (const BeatsLink& l : net_.links)
+      if (l.end_node == node && (is_mainline(l) || merged_.count(l.id))) inputs.push_back({l.id, l.lanes});
+    for (const BeatsLink* o : links_from(node)) outputs.push_back({o->id, capacity_per_lane(*o) * o->lanes});
+    NodeSplits ns = node_splits(net_, node, inputs, outputs, warnings_);
+    unknown_filled_ += ns.unknown_filled;
+    if (ns.unknown_filled > 0 && unknown_nodes_++ == 0) unknown_line_ = line;
+    return ns;
   }
-  std::string out_of_node_link(const std::string& node) const {
-    for (const BeatsLink* l : chain_)
-      if (l->begin_node == node) return l->id;
-    return "";
+
+  // Off-ramps with a demand (off-ramp flows, as for BeATS's split-ratio generator) and no split
+  // ratios: the split of each step is that flow over the mainline flow reaching the node when
+  // every demand upstream is served (free flow), at most 1.
+  void estimate_offramp_splits() {
+    std::vector<const Profile*> all;
+    for (const auto& [id, p] : net_.demand_vph) all.push_back(&p);
+    if (all.empty()) return;
+    Profile grid;
+    grid.start_s = all[0]->start_s;
+    grid.dt_s = all[0]->dt_s;
+    double end = 0;
+    for (const Profile* p : all) {
+      grid.start_s = std::min(grid.start_s, p->start_s);
+      grid.dt_s = std::min(grid.dt_s, p->dt_s);
+      end = std::max(end, p->start_s + p->dt_s * p->values.size());
+    }
+    const auto n = static_cast<std::size_t>(std::max(1.0, std::ceil((end - grid.start_s) / grid.dt_s - 1e-9)));
+    auto t_of = [&](std::size_t k) { return grid.start_s + (k + 0.5) * grid.dt_s; };
+    const Profile main = mainline_demand();
+    std::vector<double> flow(n);
+    for (std::size_t k = 0; k < n; ++k) flow[k] = main.at(t_of(k));
+    for (const BeatsLink* link : chain_) {
+      const std::string& node = link->end_node;
+      bool splits_given = false;
+      for (const BeatsSplit& sp : net_.splits) splits_given = splits_given || sp.node == node;
+      for (const BeatsLink* off : links_from(node)) {
+        if (off->type != LinkType::OffRamp || !net_.demand_vph.count(off->id)) continue;
+        const int line = net_.demand_line.at(off->id);
+        if (splits_given) {
+          warn(line, "demand on off-ramp " + off->id + " ignored: node " + node +
+                         " has split ratios");
+          continue;
+        }
+        const Profile& d = net_.demand_vph.at(off->id);
+        Profile s = grid;
+        int clipped = 0;
+        for (std::size_t k = 0; k < n; ++k) {
+          const double want = d.at(t_of(k));
+          double r = flow[k] > 0 ? want / flow[k] : 0.0;
+          if (r > 1) ++clipped;
+          r = std::min(r, 1.0);
+          s.values.push_back(r);
+          flow[k] -= r * flow[k];
+        }
+        std::string msg = "demand on off-ramp " + off->id + " (its flow) turned into split ratios: "
+                          "that flow over the free-flow mainline flow reaching node " + node;
+        if (clipped > 0) msg += ", capped at 1 at " + std::to_string(clipped) + " step(s)";
+        warn(line, msg);
+        estimated_[off->id] = s;
+      }
+      for (const BeatsLink& on : net_.links) {
+        const bool ramp = on.type == LinkType::OnRamp && on.end_node == node;
+        const bool inflow = is_mainline(on) && on.begin_node == node && net_.demand_vph.count(on.id);
+        if (!ramp && !inflow) continue;
+        const Profile d = ramp ? demand_into(on, on.begin_node) : net_.demand_vph.at(on.id);
+        for (std::size_t k = 0; k < n; ++k) flow[k] += d.at(t_of(k));
+      }
+    }
   }
 
   void attach_ramps(Scenario& s) {
     const int n = static_cast<int>(s.cells.size());
+    std::map<std::string, NodeSplits> at_node;
     for (const BeatsLink& l : net_.links) {
-      if (is_mainline(l)) continue;
-      if (l.type == "Source") {
+      if (is_mainline(l) || merged_.count(l.id) || dropped_.count(l.id)) continue;
+      if (l.type == LinkType::Source) {
         bool feeds = l.end_node == head_node_;
         for (const BeatsLink& r : net_.links)
-          feeds = feeds || (r.type == "On-Ramp" && r.begin_node == l.end_node);
+          feeds = feeds || (r.type == LinkType::OnRamp && r.begin_node == l.end_node);
         if (!feeds) fail(l, "Source link does not feed the mainline or an on-ramp");
         continue;
       }
-      if (l.type == "On-Ramp") {
+      if (l.type == LinkType::OnRamp) {
         if (!node_x_.count(l.end_node))
           fail(l, "on-ramp does not end on the mainline (node " + l.end_node + ")");
         if (node_x_.count(l.begin_node)) fail(l, "on-ramp begins on the mainline");
@@ -324,7 +452,7 @@ class Importer {
         r.cell = std::min(n - 1, node_boundary_.at(l.end_node));
         r.metered = !net_.has_actuators || net_.actuated_links.count(l.id) > 0;
         r.lanes = l.lanes;
-        r.capacity_vph = ramp_capacity_vph(l, kDefaultCapacity_vph);
+        r.capacity_vph = ramp_capacity_vph(l);
         r.demand_vph = demand_into(l, l.begin_node);
         const std::string problem = profile_problem(r.demand_vph, 0, HUGE_VAL, "demand");
         if (!problem.empty()) fail(l, problem);
@@ -335,52 +463,143 @@ class Importer {
         if (l.begin_node == head_node_)
           fail(l, "off-ramp leaves at the upstream end of the mainline (node " + l.begin_node +
                       "): no cell to leave from");
-        if (net_.demand_vph.count(l.id))
-          throw InputError(net_.at(net_.demand_line.at(l.id)) +
-                           ": <demandProfile>: demand on off-ramp " + l.id);
-        std::vector<std::string> outputs;
-        const std::string main_out = out_of_node_link(l.begin_node);
-        if (!main_out.empty()) outputs.push_back(main_out);
-        for (const BeatsLink& o : net_.links)
-          if (o.type == "Off-Ramp" && o.begin_node == l.begin_node) outputs.push_back(o.id);
         OffRamp r;
         r.name = "off_" + l.id;
         r.cell = std::max(0, node_boundary_.at(l.begin_node) - 1);
-        auto fd = net_.fd.find(l.id);
-        if (fd != net_.fd.end() && fd->second.capacity_vph_per_lane > 0)
-          r.capacity_vph = fd->second.capacity_vph_per_lane * l.lanes;
-        r.split = off_ramp_split(l, l.begin_node, outputs);
-        const std::string problem = profile_problem(r.split, 0, 1, "split");
+        if (const BeatsFd* f = fd_of(l); f && f->capacity_vph_per_lane > 0)
+          r.capacity_vph = f->capacity_vph_per_lane * l.lanes;
+        if (!at_node.count(l.begin_node)) at_node.emplace(l.begin_node, splits_at(l.begin_node, l.line));
+        const NodeSplits& ns = at_node.at(l.begin_node);
+        auto est = estimated_.find(l.id);
+        r.split = !ns.given && est != estimated_.end() ? est->second : ns.share.at(l.id);
+        const std::string problem = profile_problem(r.split, 0, 1 + 1e-9, "split");
         if (!problem.empty()) fail(l, problem);
+        for (double& v : r.split.values) v = std::min(v, 1.0);
         s.off_ramps.push_back(r);
       }
     }
-    // Mainline demand: on the head link or the Source feeding its upstream node; demand on
-    // any other mainline link is an error.
-    s.mainline_demand_vph = demand_into(*chain_.front(), head_node_);
+    // Mainline demand: on the head link, the Source feeding its upstream node or an HOV link
+    // beside it.
+    s.mainline_demand_vph = mainline_demand();
     const std::string problem = profile_problem(s.mainline_demand_vph, 0, HUGE_VAL, "demand");
     if (!problem.empty()) fail(*chain_.front(), problem);
-    for (const BeatsLink* l : chain_)
-      if (l != chain_.front() && net_.demand_vph.count(l->id))
-        throw InputError(net_.at(net_.demand_line.at(l->id)) + ": <demandProfile>: demand on "
-                         "Freeway link " + l->id + ", which is not the upstream end of the "
-                         "mainline (" + chain_.front()->id + ")");
+    // Demand on a Freeway link inside the mainline enters there: an unmetered inflow into the
+    // link's first cell (BeATS adds it to the link's inflow).
+    for (const BeatsLink* l : chain_) {
+      if (l == chain_.front() || !net_.demand_vph.count(l->id)) continue;
+      OnRamp r;
+      r.name = "in_" + l->id;
+      r.cell = std::min(n - 1, node_boundary_.at(l->begin_node));
+      r.metered = false;
+      r.lanes = l->lanes;
+      r.capacity_vph = capacity_per_lane(*l) * l->lanes;
+      r.demand_vph = net_.demand_vph.at(l->id);
+      const std::string bad = profile_problem(r.demand_vph, 0, HUGE_VAL, "demand");
+      if (!bad.empty()) fail(*l, bad);
+      warn(net_.demand_line.at(l->id), "demand on Freeway link " + l->id + " inside the mainline "
+                                       "enters at its upstream node " + l->begin_node +
+                                       ": an unmetered inflow " + r.name);
+      s.on_ramps.push_back(r);
+    }
+  }
+
+  // Where the day starts: the initial densities' time when the file gives densities on the
+  // corridor, else the earliest start of its demand profiles.
+  void initial_state(Scenario& s) {
+    std::vector<double> link_density(chain_.size(), 0.0);  // veh/km, all lanes (+ HOV beside)
+    bool any = false;
+    for (std::size_t k = 0; k < chain_.size(); ++k) {
+      std::vector<const BeatsLink*> here = {chain_[k]};
+      if (hov_over_.count(k)) for (const BeatsLink* h : hov_over_.at(k)) here.push_back(h);
+      for (const BeatsLink* l : here) {
+        auto it = net_.initial_density_vpkm.find(l->id);
+        if (it == net_.initial_density_vpkm.end()) continue;
+        link_density[k] += it->second;
+        any = any || it->second > 0;
+      }
+    }
+    if (any) {
+      s.day_start_s = net_.initial_density_time_s;
+      std::vector<double> begin(chain_.size());
+      for (std::size_t k = 0; k < chain_.size(); ++k) begin[k] = node_x_.at(chain_[k]->begin_node);
+      double x = 0;
+      int capped = 0;
+      for (std::size_t j = 0; j < s.cells.size(); ++j) {
+        const double a = x, b = x + s.cells[j].length_m;
+        double veh = 0;
+        for (std::size_t k = 0; k < chain_.size(); ++k) {
+          const double cover = std::min(b, begin[k] + chain_[k]->length_m) - std::max(a, begin[k]);
+          if (cover > 0) veh += link_density[k] * cover / 1000;
+        }
+        const double jam = s.cells[j].jam_density() * s.cells[j].lanes * s.cells[j].length_m / 1000;
+        if (veh > jam) {
+          veh = jam;
+          ++capped;
+        }
+        s.initial_vehicles.push_back(veh);
+        x = b;
+      }
+      if (capped > 0)
+        warn(net_.initial_density_line, "initial densities above jam density on " +
+                                            std::to_string(capped) + " cell(s): capped at jam density");
+      return;
+    }
+    double start = HUGE_VAL;
+    for (const Profile* p : {&s.mainline_demand_vph}) start = std::min(start, p->start_s);
+    for (const OnRamp& r : s.on_ramps) start = std::min(start, r.demand_vph.start_s);
+    if (std::isfinite(start)) s.day_start_s = start;
+  }
+
+  void summary_warnings() {
+    if (net_.vehicle_types > 1) {
+      std::string names;
+      for (const std::string& n : net_.vehicle_type_names) names += (names.empty() ? "" : ", ") + n;
+      warn(net_.vehicle_types_line, std::to_string(net_.vehicle_types) + " vehicle types (" + names +
+                                        "): demands summed, split ratios averaged over them (the "
+                                        "freeway model has one vehicle class)");
+    }
+    if (!no_fd_.empty()) {
+      std::sort(no_fd_.begin(), no_fd_.end());
+      no_fd_.erase(std::unique(no_fd_.begin(), no_fd_.end()), no_fd_.end());
+      warn(no_fd_.front()->line, std::to_string(no_fd_.size()) +
+                                     " link(s) without a fundamental diagram (" + join_ids(no_fd_) +
+                                     "): BeATS's default, 2400 veh/h/lane, 60 mph free flow, "
+                                     "20 mph congestion wave");
+    }
+    if (unknown_filled_ > 0)
+      warn(unknown_line_, std::to_string(unknown_filled_) + " unknown split ratios (-1 or not given) at " +
+                              std::to_string(unknown_nodes_) + " node(s) filled as BeATS's "
+                              "split-ratio solver does in free flow: each input's unknown outputs "
+                              "share what the known ratios leave in proportion to their capacities");
   }
 
   const BeatsNetwork& net_;
   const BeatsImportOptions& opt_;
-  std::vector<const BeatsLink*> chain_;
+  std::vector<std::string> warnings_;
+  std::vector<const BeatsLink*> chain_, no_fd_;
+  std::set<std::string> merged_, dropped_;
+  std::map<std::size_t, std::vector<const BeatsLink*>> hov_over_;  // chain index -> HOV beside
+  std::map<std::string, Profile> estimated_;    // off-ramp -> split from its flow
   std::map<std::string, double> node_x_;        // mainline node -> position (m)
   std::map<std::string, int> node_boundary_;    // mainline node -> cell boundary index
   std::string head_node_, tail_node_;
   double dx_ = 0;
+  int unknown_filled_ = 0, unknown_nodes_ = 0, unknown_line_ = 0;
 };
 
 }  // namespace
 
-Scenario import_beats(const std::string& xml_path, const BeatsImportOptions& options) {
+Scenario import_beats(const std::string& xml_path, const BeatsImportOptions& options,
+                      std::vector<std::string>* warnings) {
   const BeatsNetwork net = read_beats_xml(xml_path);
-  return Importer(net, options).run();
+  Importer imp(net, options);
+  Scenario s = imp.run();
+  if (warnings) {
+    *warnings = imp.warnings();
+  } else {
+    for (const std::string& w : imp.warnings()) log().warn("import: {}", w);
+  }
+  return s;
 }
 
 }  // namespace lwrl

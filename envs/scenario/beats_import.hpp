@@ -1,7 +1,8 @@
 #pragma once
-// Import of BeATS XML scenarios (REFERENCE.md item 4) into a Scenario, re-gridding the
+// Import of BeATS-family XML scenarios into a Scenario, re-gridding the
 // mainline into cells of about `cell_length_m`.
 #include <string>
+#include <vector>
 
 #include "envs/scenario/scenario.hpp"
 
@@ -9,9 +10,10 @@ namespace lwrl {
 
 // How the mainline is cut into cells.
 //   uniform:  max(ceil(total length / cell_length_m), number of links) equal cells over the
-//             whole mainline (on 210E: 167 cells of 198.8 m, the paper's grid); a cell takes the lanes and fundamental
-//             diagram of the link that covers most of it, a ramp attaches at the cell boundary
-//             nearest to its node.
+//             whole mainline (on 210E: 167 cells of 198.8 m, the paper's grid), fewer when
+//             cells that short would break the CFL condition; a cell takes the lanes and
+//             fundamental diagram of the link that covers most of it, a ramp attaches at the
+//             cell boundary nearest to its node.
 //   per_link: each link cut into round(length / cell_length_m) equal cells (at least 1) with its
 //             own lanes and diagram; ramps exactly at link boundaries (on 210E: 138 cells).
 enum class BeatsRegrid { uniform, per_link };
@@ -22,8 +24,11 @@ struct BeatsImportOptions {
   BeatsRegrid regrid = BeatsRegrid::uniform;
 };
 
-// Errors (unreadable or malformed XML, missing links, bad units...) are InputError naming the
-// file and the element.
-Scenario import_beats(const std::string& xml_path, const BeatsImportOptions& options = {});
+// Errors (unreadable or malformed XML, missing links, bad units, not a freeway corridor...)
+// are InputError naming the file and the element. Every repair (a split normalised, a default
+// diagram, an HOV lane merged, ...) is one "file:line: what was done" line in `warnings` when
+// given, else logged as a warning.
+Scenario import_beats(const std::string& xml_path, const BeatsImportOptions& options = {},
+                      std::vector<std::string>* warnings = nullptr);
 
 }  // namespace lwrl

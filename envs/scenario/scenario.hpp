@@ -56,6 +56,12 @@ struct Scenario {
   std::vector<OffRamp> off_ramps; // ordered by cell
   Profile mainline_demand_vph;    // upstream boundary demand into cell 0
   double sim_dt_s = 4.0;
+  // Where the scenario's day starts (time of day, s): the freeway env simulates from here up
+  // to its control period. NaN: the scenario does not say (the env then warms up for a fixed
+  // time from an empty network).
+  double day_start_s = std::numeric_limits<double>::quiet_NaN();
+  // Vehicles on each cell at day_start_s; empty: an empty network.
+  std::vector<double> initial_vehicles;
   double length_m() const;
 };
 

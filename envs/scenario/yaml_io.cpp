@@ -136,6 +136,14 @@ Scenario load_scenario_yaml(const std::string& path) {
   const int n = static_cast<int>(s.cells.size());
 
   s.mainline_demand_vph = read_profile(c, "mainline_demand_vph", 0, kInf, base_dir);
+  if (c.has("day_start_s")) s.day_start_s = c.get<double>("day_start_s", 0.0, between(0, 7 * 86400.0));
+  if (c.has("initial_vehicles")) {
+    s.initial_vehicles = c.get<std::vector<double>>("initial_vehicles", {}, non_negative());
+    if (s.initial_vehicles.size() != s.cells.size())
+      c.fail("initial_vehicles", "has " + std::to_string(s.initial_vehicles.size()) +
+                                     " values, expected one per cell (" +
+                                     std::to_string(s.cells.size()) + ")");
+  }
 
   const auto on = c.list("on_ramps");
   for (std::size_t i = 0; i < on.size(); ++i) {
@@ -209,6 +217,13 @@ void write_scenario_yaml(const Scenario& s, const std::string& path) {
     y << "}\n";
   }
   y << "mainline_demand_vph: " << profile_text(s.mainline_demand_vph) << "\n";
+  if (std::isfinite(s.day_start_s)) y << "day_start_s: " << exact(s.day_start_s) << "\n";
+  if (!s.initial_vehicles.empty()) {
+    y << "initial_vehicles: [";
+    for (std::size_t i = 0; i < s.initial_vehicles.size(); ++i)
+      y << (i ? ", " : "") << exact(s.initial_vehicles[i]);
+    y << "]\n";
+  }
   y << "on_ramps:" << (s.on_ramps.empty() ? " []" : "") << "\n";
   for (const OnRamp& o : s.on_ramps) {
     y << "  - name: " << quoted(o.name) << "\n";

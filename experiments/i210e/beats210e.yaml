@@ -1,6 +1,7 @@
 # The MWR experiment on the imported shared BeATS scenario (needs the BeATS files).
 # I-210 East ramp metering (paper, "Optimal ramp metering control"): 167 cells x 3 features,
-# 29 metered on-ramps, a decision every 32 s over 4 h from 12:00 after a 30 min warm-up;
+# 29 metered on-ramps, a decision every 32 s over 4 h from 12:00, the day simulated unmetered from
+# 00:00, where the file's demand profiles start (as BeATS does);
 # reward = vehicles leaving the network minus the vehicle-hours spent (the paper: outflow only). Conv1D encoder + per-ramp heads trained with Mutual
 # Weight Regularization (W_j per ramp, reference W_0, penalty alpha/2 sum ||W_j - W_0||^2).
 name: beats210e_mwr

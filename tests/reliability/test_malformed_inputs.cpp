@@ -232,9 +232,9 @@ const std::vector<Row>& rows() {
       {"beats_unknown_link_type", "b.xml",
        XML_HEAD XML_NET_OPEN
        "<LinkList><link id=\"7\" lanes=\"2\" length=\"100\"><begin node_id=\"a\"/>"
-       "<end node_id=\"b\"/><link_type name=\"Street\"/></link></LinkList>\n" XML_NET_CLOSE
+       "<end node_id=\"b\"/><link_type name=\"Tramway\"/></link></LinkList>\n" XML_NET_CLOSE
            XML_TAIL,
-       beats, {"b.xml:4: <link_type>: link type \"Street\" is not supported"}},
+       beats, {"b.xml:4: <link_type>: link type \"Tramway\" is not supported"}},
       {"beats_split_above_one", "b.xml",
        XML_HEAD XML_UNITS XML_NET_OPEN XML_LINKS XML_NET_CLOSE
        "<SplitRatioSet><splitRatioProfile node_id=\"b\">\n"
@@ -256,9 +256,9 @@ const std::vector<Row>& rows() {
       {"beats_cfl_violated", "b.xml",
        XML_HEAD XML_UNITS XML_NET_OPEN XML_LINKS XML_NET_CLOSE
        "<FundamentalDiagramSet><fundamentalDiagramProfile link_id=\"2\">\n"
-       "<fundamentalDiagram capacity=\"0.6\" free_flow_speed=\"60\" congestion_speed=\"5\"/>\n"
+       "<fundamentalDiagram capacity=\"0.6\" free_flow_speed=\"600\" congestion_speed=\"5\"/>\n"
        "</fundamentalDiagramProfile></FundamentalDiagramSet>\n" XML_TAIL,
-       beats, {"b.xml:", "CFL violated: at 216 km/h"}},
+       beats, {"b.xml:", "CFL violated: at 2160 km/h"}},
       {"beats_jam_below_critical", "b.xml",
        XML_HEAD XML_UNITS XML_NET_OPEN XML_LINKS XML_NET_CLOSE
        "<FundamentalDiagramSet><fundamentalDiagramProfile link_id=\"1\">\n"

@@ -1,5 +1,7 @@
 // lwrl import FILE.xml -o scenario.yaml: a BeATS scenario in lwrl's YAML form.
 #include <iostream>
+#include <string>
+#include <vector>
 
 #include "envs/scenario/beats_import.hpp"
 #include "envs/scenario/yaml_io.hpp"
@@ -16,11 +18,13 @@ struct ImportArgs {
 
 int import_cmd(ImportArgs a) {
   a.options.regrid = a.regrid == "per_link" ? BeatsRegrid::per_link : BeatsRegrid::uniform;
-  const Scenario s = import_beats(a.xml, a.options);
+  std::vector<std::string> repairs;
+  const Scenario s = import_beats(a.xml, a.options, &repairs);
+  for (const std::string& r : repairs) std::cerr << "warning: " << r << "\n";
   write_scenario_yaml(s, a.out);
   std::cout << "wrote " << a.out << ": " << s.cells.size() << " cells, " << s.length_m() / 1000
             << " km, " << s.on_ramps.size() << " on-ramps, " << s.off_ramps.size()
-            << " off-ramps\n";
+            << " off-ramps; " << repairs.size() << " repair(s), each a warning above\n";
   return 0;
 }
 }  // namespace

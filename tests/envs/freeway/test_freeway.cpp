@@ -107,8 +107,13 @@ TEST(Freeway, ConfigDefaultsAndErrors) {
   EXPECT_EQ(c.reward, "outflow_minus_vht");
   EXPECT_EQ(c.r_min_vph, std::vector<double>{240});
   EXPECT_DOUBLE_EQ(c.decision_dt_s, 32);
-  EXPECT_DOUBLE_EQ(c.warmup_s, 1800);
+  EXPECT_TRUE(std::isnan(c.warmup_s));  // from the scenario's day start
   Freeway env(c, builtin_i210e());
+  // The built-in corridor has no day start: the 30 min warm-up from an empty network.
+  EXPECT_DOUBLE_EQ(env.warmup_s(), 1800);
+  EXPECT_EQ(env.initial_state_note(),
+            "control period from 12:00:00: the network is simulated unmetered from 11:30:00 (the "
+            "scenario gives no day start), from an empty network");
   EXPECT_FLOAT_EQ(env.spec().action.low[0], 240.f);
   EXPECT_THROW(FreewayConfig::read(Config::from_string("reward: speed\n")), InputError);
   EXPECT_THROW(FreewayConfig::read(Config::from_string("decision_dt_s: -3\n")), InputError);
@@ -123,4 +128,37 @@ TEST(Freeway, ConfigDefaultsAndErrors) {
   ok.reset(0, obs);
   act[3] = std::nanf("");
   EXPECT_THROW(ok.step(act, obs), InputError);
+}
+
+// The day starts where the scenario starts it: a reset simulates from day_start_s (from its
+// initial vehicles) to the control period, the same as stepping the CTM there by hand.
+TEST(Freeway, WarmUpFromTheScenarioDayStartAndInitialVehicles) {
+  Scenario s = builtin_i210e();
+  s.day_start_s = 9 * 3600;
+  s.initial_vehicles.assign(s.cells.size(), 0.0);
+  for (std::size_t i = 0; i < s.cells.size(); i += 3) s.initial_vehicles[i] = 5;
+  FreewayConfig c;
+  c.demand_noise = 0;
+  c.duration_s = 32;
+  Freeway env(c, s);
+  EXPECT_DOUBLE_EQ(env.warmup_s(), 3 * 3600);
+  EXPECT_TRUE(env.starts_from_initial_vehicles());
+  EXPECT_EQ(env.initial_state_note(),
+            "control period from 12:00:00: the network is simulated unmetered from 09:00:00 (the "
+            "scenario's initial densities), from the scenario's initial densities");
+  std::vector<float> obs(env.spec().obs_size());
+  env.reset(0, obs);
+  Ctm ctm(s);
+  ctm.reset();
+  ctm.set_state(s.initial_vehicles, std::vector<double>(s.on_ramps.size(), 0.0));
+  double t = s.day_start_s;
+  for (int k = 0; k < 3 * 3600 / 4; ++k, t += 4) ctm.step(t, {});
+  for (std::size_t i = 0; i < s.cells.size(); ++i)
+    EXPECT_DOUBLE_EQ(env.ctm().vehicles()[i], ctm.vehicles()[i]) << i;
+  EXPECT_DOUBLE_EQ(env.time_s(), 12 * 3600);
+  // An explicit warmup_s wins: that long from an empty network.
+  c.warmup_s = 600;
+  Freeway fixed(c, s);
+  EXPECT_DOUBLE_EQ(fixed.warmup_s(), 600);
+  EXPECT_FALSE(fixed.starts_from_initial_vehicles());
 }

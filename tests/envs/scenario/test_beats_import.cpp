@@ -267,7 +267,7 @@ TEST(BeatsImport, SyntheticCorridorUsUnits) {
   EXPECT_EQ(s.on_ramps[0].demand_vph.values, std::vector<double>{0.0});
   ASSERT_EQ(s.off_ramps.size(), 1u);
   EXPECT_EQ(s.off_ramps[0].cell, 7);
-  // 0.25 given, then both unknown: shared equally, 0.5.
+  // 0.25 given, then both unknown: shared in proportion to capacity (2 lanes x 2400 each), 0.5.
   EXPECT_EQ(s.off_ramps[0].split.values, (std::vector<double>{0.25, 0.5}));
 }
 
@@ -283,8 +283,12 @@ TEST(BeatsImport, MalformedFilesGiveClearErrors) {
   has(import_error(corridor_xml(kLine, "", "metric")), "<units>: expected US or SI, got \"metric\"");
   has(import_error(corridor_xml({"1 Freeway 1 2 400", "2 Freeway 2 3 -"})),
       "bad.xml:7: <link id=\"2\">: missing attribute length");
-  has(import_error(corridor_xml({"1 Freeway 1 2 400", "2 Street 2 3 400"})),
-      "<link_type>: link type \"Street\" is not supported");
+  has(import_error(corridor_xml({"1 Freeway 1 2 400", "2 Tramway 2 3 400"})),
+      "<link_type>: link type \"Tramway\" is not supported");
+  has(import_error(corridor_xml({"1 street 1 2 400", "2 Street 2 3 400"})),
+      "bad.xml: not a freeway corridor: the freeway environment needs a mainline of Freeway "
+      "links (one chain from an upstream to a downstream end) with on-ramps to meter and "
+      "off-ramps; this file holds 2 street link(s) and no Freeway link");
   has(import_error(corridor_xml({"1 Freeway 1 2 400", "2 Freeway 2 3 400", "3 Freeway 2 4 400"})),
       "bad.xml: not a linear corridor: the mainline branches at node 2 into Freeway links 2, 3");
   has(import_error(corridor_xml({"1 Freeway 1 2 400", "2 Freeway 5 6 400"})),
@@ -307,11 +311,14 @@ TEST(BeatsImport, MalformedFilesGiveClearErrors) {
           kLine, "<SplitRatioSet><splitRatioProfile node_id=\"2\"><splitratio link_in=\"1\" "
                  "link_out=\"4\">0.5</splitratio><splitratio link_in=\"1\" link_out=\"2\">0.75"
                  "</splitratio></splitRatioProfile></SplitRatioSet>")),
-      "bad.xml: node 2: split ratios from link 1 sum to 1.25 > 1 at step 0");
+      "bad.xml:12: <splitratio>: split ratios from link 1 at node 2 sum to 1.25 at step 0: "
+      "more than 1 (+0.02 tolerance)");
   has(import_error(corridor_xml(
           kLine, "<SplitRatioSet><splitRatioProfile node_id=\"2\"><splitratio link_in=\"1\" "
                  "link_out=\"4\">1.5</splitratio></splitRatioProfile></SplitRatioSet>")),
-      "<splitratio>: value 0 is 1.500000: expected a split ratio in [0, 1] or -1 (fill in)");
+      "<splitratio>: value 0 is 1.5: expected a split ratio in [0, 1] or -1 (unknown)");
+  has(import_error(corridor_xml({"1 Freeway 1 2 -400", "2 Freeway 2 3 400"})),
+      "bad.xml:6: <link id=\"1\">: length must be positive and finite");
   // 10 m links at the default 60 mph (26.8 m/s): 107 m per 4 s step.
   has(import_error(corridor_xml({"1 Freeway 1 2 10", "2 Freeway 2 3 10"})),
       "cell 0 of the re-gridded mainline: CFL violated");
@@ -320,4 +327,148 @@ TEST(BeatsImport, MalformedFilesGiveClearErrors) {
                  "<fundamentalDiagram capacity=\"fast\"/></fundamentalDiagramProfile>"
                  "</FundamentalDiagramSet>")),
       "<fundamentalDiagram>: attribute capacity: expected a number, got \"fast\"");
+}
+
+namespace {
+
+// Imports `xml` written to a scratch file; the repairs come back in `warnings`.
+Scenario import_text(const std::string& xml, std::vector<std::string>& warnings,
+                     const std::string& name = "repair.xml") {
+  const std::string p = (temp_dir() / name).string();
+  std::ofstream(p) << xml;
+  return import_beats(p, {}, &warnings);
+}
+
+std::string fd_xml(const std::string& link, const std::string& attrs) {
+  return "<fundamentalDiagramProfile link_id=\"" + link + "\"><fundamentalDiagram " + attrs +
+         "/></fundamentalDiagramProfile>";
+}
+
+// Each repair names the file and a line, once.
+void expect_located_once(const std::vector<std::string>& warnings, const std::string& file) {
+  for (std::size_t i = 0; i < warnings.size(); ++i) {
+    const std::string& w = warnings[i];
+    ASSERT_EQ(w.rfind(file + ":", 0), 0u) << w;
+    const std::string rest = w.substr(file.size() + 1);
+    EXPECT_TRUE(!rest.empty() && std::isdigit(static_cast<unsigned char>(rest[0]))) << w;
+    for (std::size_t j = 0; j < i; ++j) EXPECT_NE(warnings[j], w);
+  }
+}
+
+bool any_has(const std::vector<std::string>& warnings, const std::string& what) {
+  for (const std::string& w : warnings)
+    if (w.find(what) != std::string::npos) return true;
+  return false;
+}
+
+}  // namespace
+
+TEST(BeatsImport, SpellingsOfLinkTypesAndENotationReadTheSame) {
+  std::vector<std::string> w1, w2;
+  const Scenario a = import_text(corridor_xml(kLine), w1, "canonical.xml");
+  std::string odd = corridor_xml({"1 freeway 1 2 4.0e+02", "2 FW 2 3 400", "3 onramp 9 2 100",
+                                  "4 FR 2 8 1e2"});
+  const Scenario b = import_text(odd, w2, "odd.xml");
+  ASSERT_EQ(a.cells.size(), b.cells.size());
+  EXPECT_EQ(a.length_m(), b.length_m());
+  ASSERT_EQ(b.on_ramps.size(), 1u);
+  ASSERT_EQ(b.off_ramps.size(), 1u);
+  EXPECT_EQ(a.on_ramps[0].cell, b.on_ramps[0].cell);
+  EXPECT_EQ(a.off_ramps[0].split.values, b.off_ramps[0].split.values);
+}
+
+TEST(BeatsImport, SplitsNearOneAreNormalisedAndReportedOnce) {
+  std::vector<std::string> w;
+  const Scenario s = import_text(
+      corridor_xml(kLine, "<SplitRatioSet><splitRatioProfile node_id=\"2\"><splitratio "
+                          "link_in=\"1\" link_out=\"4\">0.2,0.2</splitratio><splitratio "
+                          "link_in=\"1\" link_out=\"2\">0.80001,0.81</splitratio>"
+                          "</splitRatioProfile></SplitRatioSet>"),
+      w);
+  ASSERT_EQ(s.off_ramps.size(), 1u);
+  EXPECT_NEAR(s.off_ramps[0].split.values[0], 0.2 / 1.00001, 1e-12);
+  EXPECT_NEAR(s.off_ramps[0].split.values[1], 0.2 / 1.01, 1e-12);
+  expect_located_once(w, (temp_dir() / "repair.xml").string());
+  ASSERT_EQ(w.size(), 2u);  // the normalisation, and the off-ramp without a diagram
+  EXPECT_TRUE(any_has(w, ":12: split ratios from link 1 at node 2 do not sum to 1 at 2 time "
+                         "step(s) (up to 1.01): normalised to 1"));
+}
+
+TEST(BeatsImport, UnknownSplitsShareTheRestInProportionToCapacity) {
+  // Mainline out: 2 lanes x 2400 (default); off-ramp: 2 lanes x 1200. Both unknown: the
+  // off-ramp takes 2400 / (4800 + 2400) = 1/3; with 0.4 known to the mainline, the rest, 0.6.
+  std::vector<std::string> w;
+  const Scenario s = import_text(
+      corridor_xml(kLine, "<FundamentalDiagramSet>" + fd_xml("4", "capacity=\"0.33333333333\"") +
+                              "</FundamentalDiagramSet><SplitRatioSet><splitRatioProfile "
+                              "node_id=\"2\"><splitratio link_in=\"1\" link_out=\"2\">-1,0.4"
+                              "</splitratio></splitRatioProfile></SplitRatioSet>"),
+      w);
+  ASSERT_EQ(s.off_ramps.size(), 1u);
+  EXPECT_NEAR(s.off_ramps[0].split.values[0], 1.0 / 3, 1e-9);
+  EXPECT_NEAR(s.off_ramps[0].split.values[1], 0.6, 1e-9);
+  EXPECT_TRUE(any_has(w, "3 unknown split ratios (-1 or not given) at 1 node(s) filled"));
+}
+
+TEST(BeatsImport, ALaterDiagramReplacesAnEarlierOne) {
+  std::vector<std::string> w;
+  const Scenario s = import_text(
+      corridor_xml(kLine, "<FundamentalDiagramSet>\n" + fd_xml("1", "capacity=\"0.5\"") + "\n" +
+                              fd_xml("1", "capacity=\"0.4\"") + "\n</FundamentalDiagramSet>"),
+      w);
+  EXPECT_NEAR(s.cells[0].capacity_vph_per_lane, 0.4 * 3600, 1e-9);
+  EXPECT_TRUE(any_has(w, ":14: a second fundamental diagram for link 1 replaces the one at line 13"));
+}
+
+TEST(BeatsImport, HovLinksBesideTheMainlineAreMergedIntoItsCells) {
+  // Freeway 1 (2 lanes x 2400) with HOV 5 beside it (2 lanes x 1500): 4 lanes, 7800 veh/h.
+  std::vector<std::string> w;
+  const Scenario s = import_text(
+      corridor_xml({"1 Freeway 1 2 400", "2 Freeway 2 3 400", "5 HOV 1 2 400", "3 On-Ramp 9 2 100",
+                    "4 Off-Ramp 2 8 100"},
+                   "<FundamentalDiagramSet>" + fd_xml("5", "capacity=\"0.41666666666666667\"") +
+                       "</FundamentalDiagramSet>"),
+      w);
+  ASSERT_EQ(s.cells.size(), 4u);
+  for (int i : {0, 1}) {
+    EXPECT_EQ(s.cells[i].lanes, 4);
+    EXPECT_NEAR(s.cells[i].capacity_vph_per_lane * s.cells[i].lanes, 2 * 2400 + 2 * 1500, 1e-6);
+  }
+  EXPECT_EQ(s.cells[2].lanes, 2);
+  EXPECT_TRUE(any_has(w, "1 HOV link(s) run beside the mainline (5): merged into its cells"));
+}
+
+TEST(BeatsImport, OffRampFlowsBecomeSplitsOfTheFreeFlowMainlineFlow) {
+  // 4000 veh/h into the mainline; the off-ramp at node 2 (which leaves before the on-ramp
+  // there merges) takes 1000 veh/h, then none: splits 1/4, then 0.
+  std::vector<std::string> w;
+  const Scenario s = import_text(
+      corridor_xml(kLine, "<DemandSet><demandProfile link_id_org=\"1\" dt=\"300\"><demand>"
+                          "1.11111111111111111</demand></demandProfile><demandProfile "
+                          "link_id_org=\"4\" dt=\"300\"><demand>0.27777777777777778,0</demand>"
+                          "</demandProfile></DemandSet>"),
+      w);
+  ASSERT_EQ(s.off_ramps.size(), 1u);
+  ASSERT_EQ(s.off_ramps[0].split.values.size(), 2u);
+  EXPECT_NEAR(s.off_ramps[0].split.values[0], 0.25, 1e-9);
+  EXPECT_NEAR(s.off_ramps[0].split.values[1], 0.0, 1e-12);
+  EXPECT_TRUE(any_has(w, "demand on off-ramp 4 (its flow) turned into split ratios"));
+}
+
+TEST(BeatsImport, ShortCellsInOddUnitsAreReGriddedWithinTheCfl) {
+  // 12 links of 1 m at 1 m/s, sim_dt_s 4: cells of at least 4 m, so 3 cells, not 12.
+  std::vector<std::string> links;
+  for (int i = 0; i < 12; ++i)
+    links.push_back(std::to_string(i) + " Freeway " + std::to_string(i) + " " +
+                    std::to_string(i + 1) + " 1.000000e+00");
+  links.push_back("20 On-Ramp 20 3 1");
+  std::string fds = "<FundamentalDiagramSet>";
+  for (int i = 0; i < 12; ++i)
+    fds += fd_xml(std::to_string(i), "capacity=\"1\" free_flow_speed=\"1\" congestion_speed=\"1\"");
+  std::vector<std::string> w;
+  const Scenario s = import_text(corridor_xml(links, fds + "</FundamentalDiagramSet>"), w);
+  ASSERT_EQ(s.cells.size(), 3u);
+  EXPECT_NEAR(s.cells[0].length_m, 4, 1e-12);
+  EXPECT_EQ(s.on_ramps[0].cell, 1);  // node 3 at 3 m: boundary round(3 / 4) = 1
+  EXPECT_TRUE(any_has(w, "re-gridded into 3 cells of 4 m, not 12"));
 }

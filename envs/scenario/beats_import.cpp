@@ -504,7 +504,7 @@ class Importer {
   }
 
   // Where the day starts: the initial densities' time when the file gives densities on the
-  // corridor, else the earliest start of its demand profiles.
+  // corridor, else the earliest start of its demand profiles (none: not given).
   void initial_state(Scenario& s) {
     std::vector<double> link_density(chain_.size(), 0.0);  // veh/km, all lanes (+ HOV beside)
     bool any = false;
@@ -545,8 +545,7 @@ class Importer {
       return;
     }
     double start = HUGE_VAL;
-    for (const Profile* p : {&s.mainline_demand_vph}) start = std::min(start, p->start_s);
-    for (const OnRamp& r : s.on_ramps) start = std::min(start, r.demand_vph.start_s);
+    for (const auto& [link, p] : net_.demand_vph) start = std::min(start, p.start_s);
     if (std::isfinite(start)) s.day_start_s = start;
   }
 

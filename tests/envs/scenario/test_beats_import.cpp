@@ -472,3 +472,86 @@ TEST(BeatsImport, ShortCellsInOddUnitsAreReGriddedWithinTheCfl) {
   EXPECT_EQ(s.on_ramps[0].cell, 1);  // node 3 at 3 m: boundary round(3 / 4) = 1
   EXPECT_TRUE(any_has(w, "re-gridded into 3 cells of 4 m, not 12"));
 }
+
+TEST(BeatsImport, SiriusAndAuroraLayoutsReadTheSame) {
+  // One corridor in two layouts (US units): Freeway 1 (1->2), 2 (2->3), on-ramp 3 (9->2),
+  // off-ramp 4 (2->8); the diagram of link 1: 2000 veh/h/lane, 60 mph, 20 mph, 133.33 veh/mi.
+  auto links = [](bool inline_fd) {
+    return std::string("<LinkList>\n") +
+           "<link id=\"1\" lanes=\"2\" length=\"0.4\" type=\"freeway\"><begin node_id=\"1\"/>"
+           "<end node_id=\"2\"/>" +
+           (inline_fd ? "<fd flowMax=\"2000\" densityCritical=\"33.333333333333333\" "
+                        "densityJam=\"133.33333333333333\"/>"
+                      : "") +
+           "</link>\n"
+           "<link id=\"2\" lanes=\"2\" length=\"0.6\" type=\"FW\"><begin node_id=\"2\"/><end node_id=\"3\"/></link>\n"
+           "<link id=\"3\" lanes=\"1\" length=\"0.1\" type=\"OR\"><begin node_id=\"9\"/><end node_id=\"2\"/></link>\n"
+           "<link id=\"4\" lanes=\"1\" length=\"0.1\" type=\"FR\"><begin node_id=\"2\"/><end node_id=\"8\"/></link>\n"
+           "</LinkList>\n";
+  };
+  const std::string nodes =
+      "<NodeList><node id=\"2\"><outputs><output link_id=\"2\"/><output link_id=\"4\"/></outputs>"
+      "<inputs><input link_id=\"1\"/><input link_id=\"3\"/></inputs></node></NodeList>\n";
+  const std::string head = "<?xml version=\"1.0\"?>\n<scenario schemaVersion=\"1.0.20\">\n"
+                           "<settings><units>US</units></settings>\n";
+  const std::string sirius =
+      head + "<NetworkList><network id=\"1\">" + nodes + links(false) + "</network></NetworkList>\n"
+      "<FundamentalDiagramProfileSet><fundamentalDiagramProfile link_id=\"1\"><fundamentalDiagram "
+      "capacity=\"2000\" freeflow_speed=\"60\" congestion_speed=\"20\" densityJam=\"133.33333333333333\"/>"
+      "</fundamentalDiagramProfile></FundamentalDiagramProfileSet>\n"
+      "<DemandProfileSet><demandProfile dt=\"300\" knob=\"1\" link_id_origin=\"3\">100,200</demandProfile>"
+      "</DemandProfileSet>\n<SplitRatioProfileSet><splitratioProfile dt=\"300\" node_id=\"2\">"
+      "<splitratio link_in=\"1\" link_out=\"4\">0.1,0.3</splitratio><splitratio link_in=\"1\" "
+      "link_out=\"2\">0.9,0.7</splitratio></splitratioProfile></SplitRatioProfileSet>\n</scenario>\n";
+  const std::string aurora =
+      head + "<network id=\"1\">" + nodes + links(true) + "</network>\n"
+      "<DemandProfileSet><demand dt=\"300\" knob=\"1:2\" link_id=\"3\">60:20, 100:50</demand>"
+      "</DemandProfileSet>\n<SplitRatioProfileSet><splitratios node_id=\"2\" dt=\"300\">"
+      "<srm>0.9,0.1;  1,0</srm><srm>0.7,0.3; 1,0</srm></splitratios></SplitRatioProfileSet>\n"
+      "</scenario>\n";
+  std::vector<std::string> ws, wa;
+  const Scenario s = import_text(sirius, ws, "sirius.xml");
+  const Scenario a = import_text(aurora, wa, "aurora.xml");
+  for (const Scenario* x : {&s, &a}) {
+    ASSERT_EQ(x->cells.size(), 9u);  // 1609.344 m in cells of <= 200 m: 178.816 m
+    EXPECT_NEAR(x->cells[0].capacity_vph_per_lane, 2000, 1e-9);
+    EXPECT_NEAR(x->cells[0].free_flow_speed_kph, 60 * kMph_kph, 1e-9);
+    EXPECT_NEAR(x->cells[0].congestion_speed_kph, 20 * kMph_kph, 1e-9);
+    EXPECT_NEAR(x->cells[0].jam_density_vpkm_per_lane, 133.33333333333333 / kMph_kph, 1e-9);
+    ASSERT_EQ(x->on_ramps.size(), 1u);
+    EXPECT_EQ(x->on_ramps[0].cell, 4);  // node 2 at 643.7 m = 3.6 cells: boundary 4
+    EXPECT_EQ(x->off_ramps.at(0).cell, 3);
+    // Aurora: 60 + 2 x 20 and 100 + 2 x 50 (a knob per vehicle type).
+    EXPECT_EQ(x->on_ramps[0].demand_vph.values, (std::vector<double>{100, 200}));
+    ASSERT_EQ(x->off_ramps.size(), 1u);
+    EXPECT_NEAR(x->off_ramps[0].split.values[0], 0.1, 1e-12);
+    EXPECT_NEAR(x->off_ramps[0].split.values[1], 0.3, 1e-12);
+  }
+}
+
+TEST(BeatsImport, TheLastOfSeveralSetsIsUsedAndInitialDensitiesFillTheCells) {
+  // Two DemandSets: the second one counts. Initial densities: 0.01 veh/m on link 1 (400 m,
+  // cells 0-1), 0.02 on link 2: 2 cells of 200 m each -> 2, 2, 4, 4 vehicles.
+  std::vector<std::string> w;
+  const Scenario s = import_text(
+      corridor_xml(kLine, "<DemandSet><demandProfile link_id_org=\"1\"><demand>0</demand>"
+                          "</demandProfile></DemandSet>\n<DemandSet><demandProfile "
+                          "link_id_org=\"1\" start_time=\"3600\"><demand>1</demand>"
+                          "</demandProfile></DemandSet>\n<InitialDensitySet tstamp=\"1800\">"
+                          "<density link_id=\"1\">0.01</density><density link_id=\"2\">"
+                          "0.02</density></InitialDensitySet>"),
+      w);
+  EXPECT_EQ(s.mainline_demand_vph.values, std::vector<double>{3600});
+  EXPECT_TRUE(any_has(w, ":13: 2 <DemandSet> elements: the last one is used"));
+  EXPECT_EQ(s.day_start_s, 1800);
+  ASSERT_EQ(s.initial_vehicles.size(), 4u);
+  for (int i = 0; i < 4; ++i) EXPECT_NEAR(s.initial_vehicles[i], i < 2 ? 2 : 4, 1e-9) << i;
+  // Without initial densities the day starts with the demand.
+  std::vector<std::string> w2;
+  const Scenario d = import_text(
+      corridor_xml(kLine, "<DemandSet><demandProfile link_id_org=\"1\" start_time=\"3600\">"
+                          "<demand>1</demand></demandProfile></DemandSet>"),
+      w2);
+  EXPECT_EQ(d.day_start_s, 3600);
+  EXPECT_TRUE(d.initial_vehicles.empty());
+}

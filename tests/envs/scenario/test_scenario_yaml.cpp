@@ -175,11 +175,15 @@ TEST(ScenarioYaml, WriteThenLoadGivesTheSameScenario) {
   y.cell = 4;
   y.capacity_vph = 1234.5;
   s.off_ramps = {x, y};
+  s.day_start_s = 3600.5;
+  s.initial_vehicles = {0, 1.0 / 3, 2, 0, 7.25, 0, 1e-3};
 
   const std::string path = (temp_dir() / "written.yaml").string();
   write_scenario_yaml(s, path);
   const Scenario r = load_scenario_yaml(path);
   EXPECT_EQ(r.name, s.name);
+  EXPECT_EQ(r.day_start_s, s.day_start_s);
+  EXPECT_EQ(r.initial_vehicles, s.initial_vehicles);
   EXPECT_EQ(r.sim_dt_s, s.sim_dt_s);
   ASSERT_EQ(r.cells.size(), s.cells.size());
   for (std::size_t i = 0; i < s.cells.size(); ++i) {

@@ -78,8 +78,8 @@ class Importer {
   const std::vector<std::string>& warnings() const { return warnings_; }
 
  private:
-  [[noreturn]] void not_corridor(const std::string& why) const {
-    throw InputError(net_.file + ": not a linear corridor: " + why);
+  [[noreturn]] void not_corridor(int line, const std::string& why) const {
+    throw InputError(net_.at(line) + ": not a linear corridor: " + why);
   }
   [[noreturn]] void fail(const BeatsLink& l, const std::string& msg) const {
     throw InputError(net_.at(l.line) + ": <link id=\"" + l.id + "\">: " + msg);
@@ -106,31 +106,31 @@ class Importer {
       into[l.end_node].push_back(&l);
     }
     if (main.empty())
-      throw InputError(net_.file + ": not a freeway corridor: the freeway environment needs a "
+      throw InputError(net_.at(net_.links.front().line) + ": not a freeway corridor: the freeway environment needs a "
                        "mainline of Freeway links (one chain from an upstream to a downstream "
                        "end) with on-ramps to meter and off-ramps; this file holds " +
                        type_counts() + " and no Freeway link");
     for (const auto& [node, ls] : out_of)
       if (ls.size() > 1)
-        not_corridor("the mainline branches at node " + node + " into Freeway links " +
+        not_corridor(ls[1]->line, "the mainline branches at node " + node + " into Freeway links " +
                      join_ids(ls));
     for (const auto& [node, ls] : into)
       if (ls.size() > 1)
-        not_corridor("Freeway links " + join_ids(ls) + " merge at node " + node);
+        not_corridor(ls[1]->line, "Freeway links " + join_ids(ls) + " merge at node " + node);
     std::vector<const BeatsLink*> heads;
     for (const BeatsLink* l : main)
       if (!into.count(l->begin_node)) heads.push_back(l);
-    if (heads.empty()) not_corridor("the Freeway links form a loop");
+    if (heads.empty()) not_corridor(main.front()->line, "the Freeway links form a loop");
     if (heads.size() > 1)
-      not_corridor("the Freeway links form " + std::to_string(heads.size()) +
+      not_corridor(heads[1]->line, "the Freeway links form " + std::to_string(heads.size()) +
                    " separate chains, starting at links " + join_ids(heads));
     chain_.push_back(heads[0]);
     while (out_of.count(chain_.back()->end_node)) {
       chain_.push_back(out_of[chain_.back()->end_node][0]);
-      if (chain_.size() > main.size()) not_corridor("the Freeway links form a loop");
+      if (chain_.size() > main.size()) not_corridor(chain_.back()->line, "the Freeway links form a loop");
     }
     if (chain_.size() != main.size())
-      not_corridor("the Freeway links form a loop besides the chain from link " + heads[0]->id);
+      not_corridor(heads[0]->line, "the Freeway links form a loop besides the chain from link " + heads[0]->id);
     // Node positions along the mainline: node_x_[n] in m from the upstream end.
     double x = 0;
     node_x_[chain_[0]->begin_node] = 0;

@@ -286,11 +286,11 @@ TEST(BeatsImport, MalformedFilesGiveClearErrors) {
   has(import_error(corridor_xml({"1 Freeway 1 2 400", "2 Tramway 2 3 400"})),
       "<link_type>: link type \"Tramway\" is not supported");
   has(import_error(corridor_xml({"1 street 1 2 400", "2 Street 2 3 400"})),
-      "bad.xml: not a freeway corridor: the freeway environment needs a mainline of Freeway "
+      "bad.xml:6: not a freeway corridor: the freeway environment needs a mainline of Freeway "
       "links (one chain from an upstream to a downstream end) with on-ramps to meter and "
       "off-ramps; this file holds 2 street link(s) and no Freeway link");
   has(import_error(corridor_xml({"1 Freeway 1 2 400", "2 Freeway 2 3 400", "3 Freeway 2 4 400"})),
-      "bad.xml: not a linear corridor: the mainline branches at node 2 into Freeway links 2, 3");
+      "bad.xml:8: not a linear corridor: the mainline branches at node 2 into Freeway links 2, 3");
   has(import_error(corridor_xml({"1 Freeway 1 2 400", "2 Freeway 5 6 400"})),
       "not a linear corridor: the Freeway links form 2 separate chains, starting at links 1, 2");
   has(import_error(corridor_xml({"1 Freeway 1 2 400", "2 Freeway 3 2 400"})),

@@ -555,3 +555,34 @@ TEST(BeatsImport, TheLastOfSeveralSetsIsUsedAndInitialDensitiesFillTheCells) {
   EXPECT_EQ(d.day_start_s, 3600);
   EXPECT_TRUE(d.initial_vehicles.empty());
 }
+
+TEST(BeatsImport, AuroraFeetPerLinkDiagramsAndInflowsInsideTheMainline) {
+  // Aurora in feet (US units): two 1000 ft links, 3 lanes, flowMax 6000 veh/h for the link
+  // (2000 per lane), densityCritical 100 veh/mi for the link; demand on link 2 enters there.
+  const std::string x =
+      "<?xml version=\"1.0\"?>\n<scenario>\n<settings><units>US</units></settings>\n"
+      "<network id=\"1\"><LinkList>\n"
+      "<link id=\"1\" lanes=\"3.0\" length=\"1000\" type=\"FW\"><begin node_id=\"1\"/><end node_id=\"2\"/>"
+      "<fd flowMax=\"6000\" densityCritical=\"100\" densityJam=\"400\"/></link>\n"
+      "<link id=\"2\" lanes=\"3.0\" length=\"1000\" type=\"FW\"><begin node_id=\"2\"/><end node_id=\"3\"/>"
+      "<fd flowMax=\"6000\" densityCritical=\"100\" densityJam=\"400\"/></link>\n"
+      "<link id=\"3\" lanes=\"1\" length=\"500\" type=\"OR\"><begin node_id=\"9\"/><end node_id=\"2\"/></link>\n"
+      "</LinkList></network>\n"
+      "<DemandProfileSet><demand link_id=\"2\" dt=\"300\">700</demand></DemandProfileSet>\n"
+      "</scenario>\n";
+  std::vector<std::string> w;
+  const Scenario s = import_text(x, w, "aurora_feet.xml");
+  EXPECT_NEAR(s.length_m(), 2000 * 0.3048, 1e-9);
+  EXPECT_NEAR(s.cells[0].capacity_vph_per_lane, 2000, 1e-9);
+  EXPECT_NEAR(s.cells[0].free_flow_speed_kph, 60 * kMph_kph, 1e-9);     // 6000 / 100
+  EXPECT_NEAR(s.cells[0].congestion_speed_kph, 20 * kMph_kph, 1e-9);    // 6000 / 300
+  EXPECT_TRUE(any_has(w, "lengths read as feet"));
+  EXPECT_TRUE(any_has(w, "the diagrams of this file are per link, divided by lanes"));
+  ASSERT_EQ(s.on_ramps.size(), 2u);
+  const OnRamp& in = s.on_ramps[0].name == "in_2" ? s.on_ramps[0] : s.on_ramps[1];
+  EXPECT_EQ(in.name, "in_2");
+  EXPECT_FALSE(in.metered);
+  EXPECT_EQ(in.demand_vph.values, std::vector<double>{700});
+  EXPECT_NEAR(in.capacity_vph, 6000, 1e-9);
+  EXPECT_TRUE(any_has(w, "demand on Freeway link 2 inside the mainline enters at its upstream node 2"));
+}

@@ -267,7 +267,7 @@ TEST(BeatsImport, SyntheticCorridorUsUnits) {
   EXPECT_EQ(s.on_ramps[0].demand_vph.values, std::vector<double>{0.0});
   ASSERT_EQ(s.off_ramps.size(), 1u);
   EXPECT_EQ(s.off_ramps[0].cell, 7);
-  // 0.25 given, then both unknown: shared equally, 0.5.
+  // 0.25 given, then both unknown: shared in proportion to capacity (2 lanes x 2400 each), 0.5.
   EXPECT_EQ(s.off_ramps[0].split.values, (std::vector<double>{0.25, 0.5}));
 }
 
@@ -283,10 +283,14 @@ TEST(BeatsImport, MalformedFilesGiveClearErrors) {
   has(import_error(corridor_xml(kLine, "", "metric")), "<units>: expected US or SI, got \"metric\"");
   has(import_error(corridor_xml({"1 Freeway 1 2 400", "2 Freeway 2 3 -"})),
       "bad.xml:7: <link id=\"2\">: missing attribute length");
-  has(import_error(corridor_xml({"1 Freeway 1 2 400", "2 Street 2 3 400"})),
-      "<link_type>: link type \"Street\" is not supported");
+  has(import_error(corridor_xml({"1 Freeway 1 2 400", "2 Tramway 2 3 400"})),
+      "<link_type>: link type \"Tramway\" is not supported");
+  has(import_error(corridor_xml({"1 street 1 2 400", "2 Street 2 3 400"})),
+      "bad.xml:6: not a freeway corridor: the freeway environment needs a mainline of Freeway "
+      "links (one chain from an upstream to a downstream end) with on-ramps to meter and "
+      "off-ramps; this file holds 2 street link(s) and no Freeway link");
   has(import_error(corridor_xml({"1 Freeway 1 2 400", "2 Freeway 2 3 400", "3 Freeway 2 4 400"})),
-      "bad.xml: not a linear corridor: the mainline branches at node 2 into Freeway links 2, 3");
+      "bad.xml:8: not a linear corridor: the mainline branches at node 2 into Freeway links 2, 3");
   has(import_error(corridor_xml({"1 Freeway 1 2 400", "2 Freeway 5 6 400"})),
       "not a linear corridor: the Freeway links form 2 separate chains, starting at links 1, 2");
   has(import_error(corridor_xml({"1 Freeway 1 2 400", "2 Freeway 3 2 400"})),
@@ -307,11 +311,14 @@ TEST(BeatsImport, MalformedFilesGiveClearErrors) {
           kLine, "<SplitRatioSet><splitRatioProfile node_id=\"2\"><splitratio link_in=\"1\" "
                  "link_out=\"4\">0.5</splitratio><splitratio link_in=\"1\" link_out=\"2\">0.75"
                  "</splitratio></splitRatioProfile></SplitRatioSet>")),
-      "bad.xml: node 2: split ratios from link 1 sum to 1.25 > 1 at step 0");
+      "bad.xml:12: <splitratio>: split ratios from link 1 at node 2 sum to 1.25 at step 0: "
+      "more than 1 (+0.02 tolerance)");
   has(import_error(corridor_xml(
           kLine, "<SplitRatioSet><splitRatioProfile node_id=\"2\"><splitratio link_in=\"1\" "
                  "link_out=\"4\">1.5</splitratio></splitRatioProfile></SplitRatioSet>")),
-      "<splitratio>: value 0 is 1.500000: expected a split ratio in [0, 1] or -1 (fill in)");
+      "<splitratio>: value 0 is 1.5: expected a split ratio in [0, 1] or -1 (unknown)");
+  has(import_error(corridor_xml({"1 Freeway 1 2 -400", "2 Freeway 2 3 400"})),
+      "bad.xml:6: <link id=\"1\">: length must be positive and finite");
   // 10 m links at the default 60 mph (26.8 m/s): 107 m per 4 s step.
   has(import_error(corridor_xml({"1 Freeway 1 2 10", "2 Freeway 2 3 10"})),
       "cell 0 of the re-gridded mainline: CFL violated");
@@ -320,4 +327,262 @@ TEST(BeatsImport, MalformedFilesGiveClearErrors) {
                  "<fundamentalDiagram capacity=\"fast\"/></fundamentalDiagramProfile>"
                  "</FundamentalDiagramSet>")),
       "<fundamentalDiagram>: attribute capacity: expected a number, got \"fast\"");
+}
+
+namespace {
+
+// Imports `xml` written to a scratch file; the repairs come back in `warnings`.
+Scenario import_text(const std::string& xml, std::vector<std::string>& warnings,
+                     const std::string& name = "repair.xml") {
+  const std::string p = (temp_dir() / name).string();
+  std::ofstream(p) << xml;
+  return import_beats(p, {}, &warnings);
+}
+
+std::string fd_xml(const std::string& link, const std::string& attrs) {
+  return "<fundamentalDiagramProfile link_id=\"" + link + "\"><fundamentalDiagram " + attrs +
+         "/></fundamentalDiagramProfile>";
+}
+
+// Each repair names the file and a line, once.
+void expect_located_once(const std::vector<std::string>& warnings, const std::string& file) {
+  for (std::size_t i = 0; i < warnings.size(); ++i) {
+    const std::string& w = warnings[i];
+    ASSERT_EQ(w.rfind(file + ":", 0), 0u) << w;
+    const std::string rest = w.substr(file.size() + 1);
+    EXPECT_TRUE(!rest.empty() && std::isdigit(static_cast<unsigned char>(rest[0]))) << w;
+    for (std::size_t j = 0; j < i; ++j) EXPECT_NE(warnings[j], w);
+  }
+}
+
+bool any_has(const std::vector<std::string>& warnings, const std::string& what) {
+  for (const std::string& w : warnings)
+    if (w.find(what) != std::string::npos) return true;
+  return false;
+}
+
+}  // namespace
+
+TEST(BeatsImport, SpellingsOfLinkTypesAndENotationReadTheSame) {
+  std::vector<std::string> w1, w2;
+  const Scenario a = import_text(corridor_xml(kLine), w1, "canonical.xml");
+  std::string odd = corridor_xml({"1 freeway 1 2 4.0e+02", "2 FW 2 3 400", "3 onramp 9 2 100",
+                                  "4 FR 2 8 1e2"});
+  const Scenario b = import_text(odd, w2, "odd.xml");
+  ASSERT_EQ(a.cells.size(), b.cells.size());
+  EXPECT_EQ(a.length_m(), b.length_m());
+  ASSERT_EQ(b.on_ramps.size(), 1u);
+  ASSERT_EQ(b.off_ramps.size(), 1u);
+  EXPECT_EQ(a.on_ramps[0].cell, b.on_ramps[0].cell);
+  EXPECT_EQ(a.off_ramps[0].split.values, b.off_ramps[0].split.values);
+}
+
+TEST(BeatsImport, SplitsNearOneAreNormalisedAndReportedOnce) {
+  std::vector<std::string> w;
+  const Scenario s = import_text(
+      corridor_xml(kLine, "<SplitRatioSet><splitRatioProfile node_id=\"2\"><splitratio "
+                          "link_in=\"1\" link_out=\"4\">0.2,0.2</splitratio><splitratio "
+                          "link_in=\"1\" link_out=\"2\">0.80001,0.81</splitratio>"
+                          "</splitRatioProfile></SplitRatioSet>"),
+      w);
+  ASSERT_EQ(s.off_ramps.size(), 1u);
+  EXPECT_NEAR(s.off_ramps[0].split.values[0], 0.2 / 1.00001, 1e-12);
+  EXPECT_NEAR(s.off_ramps[0].split.values[1], 0.2 / 1.01, 1e-12);
+  expect_located_once(w, (temp_dir() / "repair.xml").string());
+  ASSERT_EQ(w.size(), 2u);  // the normalisation, and the off-ramp without a diagram
+  EXPECT_TRUE(any_has(w, ":12: split ratios from link 1 at node 2 do not sum to 1 at 2 time "
+                         "step(s) (up to 1.01): normalised to 1"));
+}
+
+TEST(BeatsImport, UnknownSplitsShareTheRestInProportionToCapacity) {
+  // Mainline out: 2 lanes x 2400 (default); off-ramp: 2 lanes x 1200. Both unknown: the
+  // off-ramp takes 2400 / (4800 + 2400) = 1/3; with 0.4 known to the mainline, the rest, 0.6.
+  std::vector<std::string> w;
+  const Scenario s = import_text(
+      corridor_xml(kLine, "<FundamentalDiagramSet>" + fd_xml("4", "capacity=\"0.33333333333\"") +
+                              "</FundamentalDiagramSet><SplitRatioSet><splitRatioProfile "
+                              "node_id=\"2\"><splitratio link_in=\"1\" link_out=\"2\">-1,0.4"
+                              "</splitratio></splitRatioProfile></SplitRatioSet>"),
+      w);
+  ASSERT_EQ(s.off_ramps.size(), 1u);
+  EXPECT_NEAR(s.off_ramps[0].split.values[0], 1.0 / 3, 1e-9);
+  EXPECT_NEAR(s.off_ramps[0].split.values[1], 0.6, 1e-9);
+  EXPECT_TRUE(any_has(w, "3 unknown split ratios (-1 or not given) at 1 node(s) filled"));
+}
+
+TEST(BeatsImport, ALaterDiagramReplacesAnEarlierOne) {
+  std::vector<std::string> w;
+  const Scenario s = import_text(
+      corridor_xml(kLine, "<FundamentalDiagramSet>\n" + fd_xml("1", "capacity=\"0.5\"") + "\n" +
+                              fd_xml("1", "capacity=\"0.4\"") + "\n</FundamentalDiagramSet>"),
+      w);
+  EXPECT_NEAR(s.cells[0].capacity_vph_per_lane, 0.4 * 3600, 1e-9);
+  EXPECT_TRUE(any_has(w, ":14: a second fundamental diagram for link 1 replaces the one at line 13"));
+}
+
+TEST(BeatsImport, HovLinksBesideTheMainlineAreMergedIntoItsCells) {
+  // Freeway 1 (2 lanes x 2400) with HOV 5 beside it (2 lanes x 1500): 4 lanes, 7800 veh/h.
+  std::vector<std::string> w;
+  const Scenario s = import_text(
+      corridor_xml({"1 Freeway 1 2 400", "2 Freeway 2 3 400", "5 HOV 1 2 400", "3 On-Ramp 9 2 100",
+                    "4 Off-Ramp 2 8 100"},
+                   "<FundamentalDiagramSet>" + fd_xml("5", "capacity=\"0.41666666666666667\"") +
+                       "</FundamentalDiagramSet>"),
+      w);
+  ASSERT_EQ(s.cells.size(), 4u);
+  for (int i : {0, 1}) {
+    EXPECT_EQ(s.cells[i].lanes, 4);
+    EXPECT_NEAR(s.cells[i].capacity_vph_per_lane * s.cells[i].lanes, 2 * 2400 + 2 * 1500, 1e-6);
+  }
+  EXPECT_EQ(s.cells[2].lanes, 2);
+  EXPECT_TRUE(any_has(w, "1 HOV link(s) run beside the mainline (5): merged into its cells"));
+}
+
+TEST(BeatsImport, OffRampFlowsBecomeSplitsOfTheFreeFlowMainlineFlow) {
+  // 4000 veh/h into the mainline; the off-ramp at node 2 (which leaves before the on-ramp
+  // there merges) takes 1000 veh/h, then none: splits 1/4, then 0.
+  std::vector<std::string> w;
+  const Scenario s = import_text(
+      corridor_xml(kLine, "<DemandSet><demandProfile link_id_org=\"1\" dt=\"300\"><demand>"
+                          "1.11111111111111111</demand></demandProfile><demandProfile "
+                          "link_id_org=\"4\" dt=\"300\"><demand>0.27777777777777778,0</demand>"
+                          "</demandProfile></DemandSet>"),
+      w);
+  ASSERT_EQ(s.off_ramps.size(), 1u);
+  ASSERT_EQ(s.off_ramps[0].split.values.size(), 2u);
+  EXPECT_NEAR(s.off_ramps[0].split.values[0], 0.25, 1e-9);
+  EXPECT_NEAR(s.off_ramps[0].split.values[1], 0.0, 1e-12);
+  EXPECT_TRUE(any_has(w, "demand on off-ramp 4 (its flow) turned into split ratios"));
+}
+
+TEST(BeatsImport, ShortCellsInOddUnitsAreReGriddedWithinTheCfl) {
+  // 12 links of 1 m at 1 m/s, sim_dt_s 4: cells of at least 4 m, so 3 cells, not 12.
+  std::vector<std::string> links;
+  for (int i = 0; i < 12; ++i)
+    links.push_back(std::to_string(i) + " Freeway " + std::to_string(i) + " " +
+                    std::to_string(i + 1) + " 1.000000e+00");
+  links.push_back("20 On-Ramp 20 3 1");
+  std::string fds = "<FundamentalDiagramSet>";
+  for (int i = 0; i < 12; ++i)
+    fds += fd_xml(std::to_string(i), "capacity=\"1\" free_flow_speed=\"1\" congestion_speed=\"1\"");
+  std::vector<std::string> w;
+  const Scenario s = import_text(corridor_xml(links, fds + "</FundamentalDiagramSet>"), w);
+  ASSERT_EQ(s.cells.size(), 3u);
+  EXPECT_NEAR(s.cells[0].length_m, 4, 1e-12);
+  EXPECT_EQ(s.on_ramps[0].cell, 1);  // node 3 at 3 m: boundary round(3 / 4) = 1
+  EXPECT_TRUE(any_has(w, "re-gridded into 3 cells of 4 m, not 12"));
+}
+
+TEST(BeatsImport, SiriusAndAuroraLayoutsReadTheSame) {
+  // One corridor in two layouts (US units): Freeway 1 (1->2), 2 (2->3), on-ramp 3 (9->2),
+  // off-ramp 4 (2->8); the diagram of link 1: 2000 veh/h/lane, 60 mph, 20 mph, 133.33 veh/mi.
+  auto links = [](bool inline_fd) {
+    return std::string("<LinkList>\n") +
+           "<link id=\"1\" lanes=\"2\" length=\"0.4\" type=\"freeway\"><begin node_id=\"1\"/>"
+           "<end node_id=\"2\"/>" +
+           (inline_fd ? "<fd flowMax=\"2000\" densityCritical=\"33.333333333333333\" "
+                        "densityJam=\"133.33333333333333\"/>"
+                      : "") +
+           "</link>\n"
+           "<link id=\"2\" lanes=\"2\" length=\"0.6\" type=\"FW\"><begin node_id=\"2\"/><end node_id=\"3\"/></link>\n"
+           "<link id=\"3\" lanes=\"1\" length=\"0.1\" type=\"OR\"><begin node_id=\"9\"/><end node_id=\"2\"/></link>\n"
+           "<link id=\"4\" lanes=\"1\" length=\"0.1\" type=\"FR\"><begin node_id=\"2\"/><end node_id=\"8\"/></link>\n"
+           "</LinkList>\n";
+  };
+  const std::string nodes =
+      "<NodeList><node id=\"2\"><outputs><output link_id=\"2\"/><output link_id=\"4\"/></outputs>"
+      "<inputs><input link_id=\"1\"/><input link_id=\"3\"/></inputs></node></NodeList>\n";
+  const std::string head = "<?xml version=\"1.0\"?>\n<scenario schemaVersion=\"1.0.20\">\n"
+                           "<settings><units>US</units></settings>\n";
+  const std::string sirius =
+      head + "<NetworkList><network id=\"1\">" + nodes + links(false) + "</network></NetworkList>\n"
+      "<FundamentalDiagramProfileSet><fundamentalDiagramProfile link_id=\"1\"><fundamentalDiagram "
+      "capacity=\"2000\" freeflow_speed=\"60\" congestion_speed=\"20\" densityJam=\"133.33333333333333\"/>"
+      "</fundamentalDiagramProfile></FundamentalDiagramProfileSet>\n"
+      "<DemandProfileSet><demandProfile dt=\"300\" knob=\"1\" link_id_origin=\"3\">100,200</demandProfile>"
+      "</DemandProfileSet>\n<SplitRatioProfileSet><splitratioProfile dt=\"300\" node_id=\"2\">"
+      "<splitratio link_in=\"1\" link_out=\"4\">0.1,0.3</splitratio><splitratio link_in=\"1\" "
+      "link_out=\"2\">0.9,0.7</splitratio></splitratioProfile></SplitRatioProfileSet>\n</scenario>\n";
+  const std::string aurora =
+      head + "<network id=\"1\">" + nodes + links(true) + "</network>\n"
+      "<DemandProfileSet><demand dt=\"300\" knob=\"1:2\" link_id=\"3\">60:20, 100:50</demand>"
+      "</DemandProfileSet>\n<SplitRatioProfileSet><splitratios node_id=\"2\" dt=\"300\">"
+      "<srm>0.9,0.1;  1,0</srm><srm>0.7,0.3; 1,0</srm></splitratios></SplitRatioProfileSet>\n"
+      "</scenario>\n";
+  std::vector<std::string> ws, wa;
+  const Scenario s = import_text(sirius, ws, "sirius.xml");
+  const Scenario a = import_text(aurora, wa, "aurora.xml");
+  for (const Scenario* x : {&s, &a}) {
+    ASSERT_EQ(x->cells.size(), 9u);  // 1609.344 m in cells of <= 200 m: 178.816 m
+    EXPECT_NEAR(x->cells[0].capacity_vph_per_lane, 2000, 1e-9);
+    EXPECT_NEAR(x->cells[0].free_flow_speed_kph, 60 * kMph_kph, 1e-9);
+    EXPECT_NEAR(x->cells[0].congestion_speed_kph, 20 * kMph_kph, 1e-9);
+    EXPECT_NEAR(x->cells[0].jam_density_vpkm_per_lane, 133.33333333333333 / kMph_kph, 1e-9);
+    ASSERT_EQ(x->on_ramps.size(), 1u);
+    EXPECT_EQ(x->on_ramps[0].cell, 4);  // node 2 at 643.7 m = 3.6 cells: boundary 4
+    EXPECT_EQ(x->off_ramps.at(0).cell, 3);
+    // Aurora: 60 + 2 x 20 and 100 + 2 x 50 (a knob per vehicle type).
+    EXPECT_EQ(x->on_ramps[0].demand_vph.values, (std::vector<double>{100, 200}));
+    ASSERT_EQ(x->off_ramps.size(), 1u);
+    EXPECT_NEAR(x->off_ramps[0].split.values[0], 0.1, 1e-12);
+    EXPECT_NEAR(x->off_ramps[0].split.values[1], 0.3, 1e-12);
+  }
+}
+
+TEST(BeatsImport, TheLastOfSeveralSetsIsUsedAndInitialDensitiesFillTheCells) {
+  // Two DemandSets: the second one counts. Initial densities: 0.01 veh/m on link 1 (400 m,
+  // cells 0-1), 0.02 on link 2: 2 cells of 200 m each -> 2, 2, 4, 4 vehicles.
+  std::vector<std::string> w;
+  const Scenario s = import_text(
+      corridor_xml(kLine, "<DemandSet><demandProfile link_id_org=\"1\"><demand>0</demand>"
+                          "</demandProfile></DemandSet>\n<DemandSet><demandProfile "
+                          "link_id_org=\"1\" start_time=\"3600\"><demand>1</demand>"
+                          "</demandProfile></DemandSet>\n<InitialDensitySet tstamp=\"1800\">"
+                          "<density link_id=\"1\">0.01</density><density link_id=\"2\">"
+                          "0.02</density></InitialDensitySet>"),
+      w);
+  EXPECT_EQ(s.mainline_demand_vph.values, std::vector<double>{3600});
+  EXPECT_TRUE(any_has(w, ":13: 2 <DemandSet> elements: the last one is used"));
+  EXPECT_EQ(s.day_start_s, 1800);
+  ASSERT_EQ(s.initial_vehicles.size(), 4u);
+  for (int i = 0; i < 4; ++i) EXPECT_NEAR(s.initial_vehicles[i], i < 2 ? 2 : 4, 1e-9) << i;
+  // Without initial densities the day starts with the demand.
+  std::vector<std::string> w2;
+  const Scenario d = import_text(
+      corridor_xml(kLine, "<DemandSet><demandProfile link_id_org=\"1\" start_time=\"3600\">"
+                          "<demand>1</demand></demandProfile></DemandSet>"),
+      w2);
+  EXPECT_EQ(d.day_start_s, 3600);
+  EXPECT_TRUE(d.initial_vehicles.empty());
+}
+
+TEST(BeatsImport, AuroraFeetPerLinkDiagramsAndInflowsInsideTheMainline) {
+  // Aurora in feet (US units): two 1000 ft links, 3 lanes, flowMax 6000 veh/h for the link
+  // (2000 per lane), densityCritical 100 veh/mi for the link; demand on link 2 enters there.
+  const std::string x =
+      "<?xml version=\"1.0\"?>\n<scenario>\n<settings><units>US</units></settings>\n"
+      "<network id=\"1\"><LinkList>\n"
+      "<link id=\"1\" lanes=\"3.0\" length=\"1000\" type=\"FW\"><begin node_id=\"1\"/><end node_id=\"2\"/>"
+      "<fd flowMax=\"6000\" densityCritical=\"100\" densityJam=\"400\"/></link>\n"
+      "<link id=\"2\" lanes=\"3.0\" length=\"1000\" type=\"FW\"><begin node_id=\"2\"/><end node_id=\"3\"/>"
+      "<fd flowMax=\"6000\" densityCritical=\"100\" densityJam=\"400\"/></link>\n"
+      "<link id=\"3\" lanes=\"1\" length=\"500\" type=\"OR\"><begin node_id=\"9\"/><end node_id=\"2\"/></link>\n"
+      "</LinkList></network>\n"
+      "<DemandProfileSet><demand link_id=\"2\" dt=\"300\">700</demand></DemandProfileSet>\n"
+      "</scenario>\n";
+  std::vector<std::string> w;
+  const Scenario s = import_text(x, w, "aurora_feet.xml");
+  EXPECT_NEAR(s.length_m(), 2000 * 0.3048, 1e-9);
+  EXPECT_NEAR(s.cells[0].capacity_vph_per_lane, 2000, 1e-9);
+  EXPECT_NEAR(s.cells[0].free_flow_speed_kph, 60 * kMph_kph, 1e-9);     // 6000 / 100
+  EXPECT_NEAR(s.cells[0].congestion_speed_kph, 20 * kMph_kph, 1e-9);    // 6000 / 300
+  EXPECT_TRUE(any_has(w, "lengths read as feet"));
+  EXPECT_TRUE(any_has(w, "the diagrams of this file are per link, divided by lanes"));
+  ASSERT_EQ(s.on_ramps.size(), 2u);
+  const OnRamp& in = s.on_ramps[0].name == "in_2" ? s.on_ramps[0] : s.on_ramps[1];
+  EXPECT_EQ(in.name, "in_2");
+  EXPECT_FALSE(in.metered);
+  EXPECT_EQ(in.demand_vph.values, std::vector<double>{700});
+  EXPECT_NEAR(in.capacity_vph, 6000, 1e-9);
+  EXPECT_TRUE(any_has(w, "demand on Freeway link 2 inside the mainline enters at its upstream node 2"));
 }

@@ -111,9 +111,10 @@ TEST(Communicator, AllgatherInRankOrder) {
 }
 
 TEST(ThreadWorld, SumsInRankOrder) {
-  // 1e8 + 1 - 1e8 + ...: in float the result depends on the order; rank order gives
-  // ((1e8 + 1) + -1e8) + 1 = 1 (1e8 + 1 rounds to 1e8), another order would give 2.
-  const float values[] = {1e8f, 1.f, -1e8f, 1.f};
+  // In float the sum depends on the order: rank order gives ((1 + 1e8) - 1e8) + 1 = 1
+  // (1 + 1e8 rounds to 1e8); the reverse order ((1 + 1) - 1e8) + 1e8 = 0, pairs (1 + 1e8) +
+  // (-1e8 + 1) = 0.
+  const float values[] = {1.f, 1e8f, -1e8f, 1.f};
   ThreadWorld::run(4, [&](Communicator& w) {
     float x = values[w.rank()];
     w.allreduce_sum(span<float>(&x, 1));

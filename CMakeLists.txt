@@ -53,6 +53,7 @@ add_subdirectory(agents)
 add_subdirectory(algos)
 add_subdirectory(experiments)
 add_subdirectory(tools)
+add_subdirectory(python)  # the Python module lwrl, when pybind11 is found
 if(LWRL_BUILD_FUZZ)
   add_subdirectory(tools/fuzz)
 endif()

@@ -23,6 +23,7 @@ VecEnv::VecEnv(const EnvFactory& factory, int num_envs, int num_threads, int fir
   episode_index_.assign(n, 0);
   obs_.assign(n * obs_size_, 0.f);
   final_obs_.assign(n * obs_size_, 0.f);
+  obs_view_ = {obs_.data(), obs_.size()};
   rewards_.assign(n, 0.0);
   running_return_.assign(n, 0.0);
   finished_return_.assign(n, 0.0);
@@ -31,6 +32,18 @@ VecEnv::VecEnv(const EnvFactory& factory, int num_envs, int num_threads, int fir
   terminated_.assign(n, 0);
   truncated_.assign(n, 0);
   finished_metrics_.assign(n, TrafficMetrics{});
+}
+
+void VecEnv::set_obs_buffer(span<float> buffer) {
+  if (buffer.empty()) {
+    obs_view_ = {obs_.data(), obs_.size()};
+    return;
+  }
+  if (buffer.size() != obs_.size())
+    throw std::invalid_argument("VecEnv::set_obs_buffer: expected " +
+                                std::to_string(obs_.size()) + " floats, got " +
+                                std::to_string(buffer.size()));
+  obs_view_ = buffer;
 }
 
 uint64_t VecEnv::next_seed(int i) {
@@ -43,7 +56,7 @@ void VecEnv::reset(uint64_t seed) {
   std::fill(running_return_.begin(), running_return_.end(), 0.0);
   std::fill(running_length_.begin(), running_length_.end(), 0);
   pool_.parallel_for(envs_.size(), [&](std::size_t i) {
-    envs_[i]->reset(next_seed(static_cast<int>(i)), {obs_.data() + i * obs_size_, obs_size_});
+    envs_[i]->reset(next_seed(static_cast<int>(i)), obs_view_.subspan(i * obs_size_, obs_size_));
   });
 }
 
@@ -53,7 +66,7 @@ void VecEnv::step(span<const float> actions) {
                                 std::to_string(envs_.size() * act_size_) + " actions, got " +
                                 std::to_string(actions.size()));
   pool_.parallel_for(envs_.size(), [&](std::size_t i) {
-    span<float> o(obs_.data() + i * obs_size_, obs_size_);
+    span<float> o = obs_view_.subspan(i * obs_size_, obs_size_);
     const StepResult r = envs_[i]->step(actions.subspan(i * act_size_, act_size_), o);
     rewards_[i] = r.reward;
     terminated_[i] = r.terminated;

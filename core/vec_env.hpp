@@ -29,8 +29,12 @@ class VecEnv {
   // holds its next episode's first observation and final_obs() the finished one's last.
   void step(span<const float> actions);
 
-  span<float> obs() { return {obs_.data(), obs_.size()}; }
-  span<const float> obs() const { return {obs_.data(), obs_.size()}; }
+  span<float> obs() { return obs_view_; }
+  span<const float> obs() const { return obs_view_; }
+  // Makes reset() and step() write the observations into `buffer` (num_envs x obs_size floats
+  // that the caller keeps alive) instead of VecEnv's own buffer; obs() then views it. An empty
+  // span returns to the own buffer. For callers handing out a fresh array per step (NumPy).
+  void set_obs_buffer(span<float> buffer);
   span<const float> final_obs(int i) const {
     return {final_obs_.data() + i * obs_size_, obs_size_};
   }
@@ -53,6 +57,7 @@ class VecEnv {
   uint64_t first_slot_ = 0, total_slots_ = 0;
   std::vector<uint64_t> episode_index_;
   std::vector<float> obs_, final_obs_;
+  span<float> obs_view_;  // where reset() and step() write: obs_ or set_obs_buffer()'s
   std::vector<double> rewards_, running_return_, finished_return_;
   std::vector<int> running_length_, finished_length_;
   std::vector<uint8_t> terminated_, truncated_;

@@ -9,6 +9,7 @@ PKGS=(
   libeigen3-dev libyaml-cpp-dev libspdlog-dev libfmt-dev
   libgtest-dev libgmock-dev libcli11-dev libpugixml-dev libbenchmark-dev
   python3-torch python3-numpy python3-matplotlib
+  pybind11-dev python3-dev python3-pytest
   openmpi-bin libopenmpi-dev
   clang libclang-rt-14-dev llvm
 )

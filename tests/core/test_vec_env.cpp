@@ -143,3 +143,33 @@ TEST(VecEnv, RejectsWrongActionCount) {
   std::vector<float> a(3);
   EXPECT_THROW(venv.step(a), std::invalid_argument);
 }
+
+TEST(VecEnv, CallerBufferReceivesTheSameObservationsAsTheOwnBuffer) {
+  // One VecEnv writes into its own buffer, the other into a fresh caller buffer every step
+  // (as the Python binding does); both see the same episodes, auto-resets included.
+  const int n = 3;
+  VecEnv own([] { return std::make_unique<WalkEnv>(); }, n, 2);
+  VecEnv ext([] { return std::make_unique<WalkEnv>(); }, n, 2);
+  std::vector<std::vector<float>> buffers(1, std::vector<float>(n * 2, -99.f));
+  ext.set_obs_buffer(buffers.back());
+  own.reset(5);
+  ext.reset(5);
+  EXPECT_EQ(std::vector<float>(own.obs().begin(), own.obs().end()), buffers.back());
+  std::vector<float> a(n, 0.5f);
+  for (int s = 0; s < 12; ++s) {
+    buffers.emplace_back(n * 2, -99.f);
+    ext.set_obs_buffer(buffers.back());
+    own.step(a);
+    ext.step(a);
+    ASSERT_EQ(std::vector<float>(own.obs().begin(), own.obs().end()), buffers.back());
+    ASSERT_EQ(ext.obs().data(), buffers.back().data());
+    for (int i = 0; i < n; ++i) ASSERT_EQ(own.final_obs(i)[1], ext.final_obs(i)[1]);
+  }
+  // Earlier buffers keep what was written into them.
+  EXPECT_NE(buffers[1], buffers[2]);
+  std::vector<float> wrong(n * 2 + 1);
+  EXPECT_THROW(ext.set_obs_buffer(wrong), std::invalid_argument);
+  ext.set_obs_buffer({});
+  ext.step(a);
+  EXPECT_NE(ext.obs().data(), buffers.back().data());
+}

@@ -53,7 +53,6 @@ add_subdirectory(agents)
 add_subdirectory(algos)
 add_subdirectory(experiments)
 add_subdirectory(tools)
-add_subdirectory(python)  # the Python module lwrl, when pybind11 is found
 if(LWRL_BUILD_FUZZ)
   add_subdirectory(tools/fuzz)
 endif()
@@ -63,3 +62,5 @@ if(LWRL_BUILD_TESTS)
   find_package(GTest REQUIRED)
   add_subdirectory(tests)
 endif()
+
+add_subdirectory(python)  # the Python module lwrl, when pybind11 is found

@@ -20,12 +20,13 @@ UNKNOWN_KEY = """env:
 def cli_error(cli, *args):
     code, out, err = cli(*args)
     assert code == 2, (out, err)
-    line = [l for l in err.splitlines() if l.startswith("error: ")][-1]
-    return line[len("error: "):]
+    line = [l for l in err.splitlines() if "error: " in l][-1]
+    return line.split("error: ", 1)[1]
 
 
 @pytest.mark.parametrize("text,where", [(BAD_VALUE, ":4: env.reward: expected"),
-                                        (UNKNOWN_KEY, ":3: env.max_sped: unknown key")])
+                                        (UNKNOWN_KEY, ":3: env.max_sped: unknown key")],
+                         ids=["bad_value", "unknown_key"])
 def test_bad_experiment_file_same_message_as_cli(cli, tmp_path, text, where):
     path = tmp_path / "exp.yaml"
     path.write_text(text)

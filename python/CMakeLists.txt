@@ -112,7 +112,7 @@ set(LWRL_PYTHON_INSTALL_DIR
 install(TARGETS _lwrl LIBRARY DESTINATION ${LWRL_PYTHON_INSTALL_DIR}/lwrl)
 install(FILES ${lwrl_py_files} DESTINATION ${LWRL_PYTHON_INSTALL_DIR}/lwrl)
 
-# C++ reference for the Python benchmark: the same stepping loop on a VecEnv.
+# C++ reference for python/bench/bench_python.py: the same stepping loop on a VecEnv.
 add_executable(bench_vec_env bench/bench_vec_env.cpp)
 target_link_libraries(bench_vec_env PRIVATE lwrl_envs lwrl_core)
 lwrl_warnings(bench_vec_env)

@@ -3,7 +3,7 @@
 threads, steps and constant actions: every element at the middle of its bounds), measured in
 alternation; and Pendulum from Python against a NumPy Pendulum-v1 stepped in Python.
 
-    PYTHONPATH=build/python /usr/bin/python3 python/bench.py [--steps 400] [--threads 2]
+    PYTHONPATH=build/python /usr/bin/python3 python/bench/bench_python.py [--steps 400] [--threads 2]
 """
 import argparse
 import os
@@ -16,7 +16,7 @@ import numpy as np
 
 import lwrl
 
-ROOT = Path(__file__).resolve().parents[1]
+ROOT = Path(__file__).resolve().parents[2]
 
 
 def python_sps(exp, n, threads, steps):

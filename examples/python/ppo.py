@@ -6,7 +6,7 @@ vector env: a single file in the spirit of CleanRL.
     PYTHONPATH=build/python /usr/bin/python3 examples/python/ppo.py \
         --env experiments/pendulum/ppo_clip.yaml --total-steps 300000
     PYTHONPATH=build/python /usr/bin/python3 examples/python/ppo.py \
-        --env experiments/i210e/mwr.yaml --total-steps 100000
+        --env experiments/i210e/mwr.yaml --total-steps 57600 --steps-per-env 450 --gamma 0.99
 
 The policy acts in [-1, 1] per action element, mapped onto the env's action box; observations
 are normalised by running statistics and rewards by the running deviation of the discounted

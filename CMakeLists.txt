@@ -62,3 +62,5 @@ if(LWRL_BUILD_TESTS)
   find_package(GTest REQUIRED)
   add_subdirectory(tests)
 endif()
+
+add_subdirectory(python)  # the Python module lwrl, when pybind11 is found

@@ -107,7 +107,10 @@ INSTANTIATE_TEST_SUITE_P(
         // With rllab's CG damping of 1e-5 the Fisher matrix is so ill-conditioned that float
         // rounding (sums in another order) moves some components of the step by up to 10 %;
         // with 0.1 (Spinning Up's) the step agrees to 1e-5.
-        Case{"experiments/bay_bridge/tnpg.yaml", {"train.batch_size=480", "algo.cg_damping=0.1"}},
+        // accept_violation: the natural step is taken even when garage's test would reject it,
+        // so that there is an update to compare.
+        Case{"experiments/bay_bridge/tnpg.yaml",
+             {"train.batch_size=480", "algo.cg_damping=0.1", "algo.accept_violation=true"}},
         Case{"experiments/bay_bridge/trpo.yaml",
              {"train.batch_size=480", "algo.cg_damping=0.1", "algo.fvp_subsample=5"}},
         Case{"experiments/bay_bridge/ppo_clip.yaml", {"train.batch_size=480", "algo.minibatches=4"}},

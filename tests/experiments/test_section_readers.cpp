@@ -5,6 +5,8 @@
 // reader is tested with the algorithms.)
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include <fstream>
 
 #include "envs/bay_bridge/bay_bridge.hpp"
@@ -85,7 +87,8 @@ TEST(SectionReaders, ConvPolicyValueBaselineAndNoisyEvaluationOnTheI210File) {
     EXPECT_EQ(f->config().decision_dt_s, 32);
     EXPECT_EQ(f->config().duration_s, 4 * 3600);
     EXPECT_EQ(f->config().start_s, 12 * 3600);
-    EXPECT_EQ(f->config().warmup_s, 1800);
+    EXPECT_TRUE(std::isnan(f->config().warmup_s));  // default: follow the scenario ...
+    EXPECT_EQ(f->warmup_s(), 1800);                  // ... and i210e gives no day start
     EXPECT_EQ(f->config().reward_scale, 100);
     EXPECT_EQ(f->config().vht_weight, 1);
   }

@@ -254,7 +254,10 @@ TEST(BeatsImport, SyntheticCorridorUsUnits) {
   ASSERT_EQ(s.cells.size(), 16u);  // round(1609.344 / 200) = 8 per link
   EXPECT_NEAR(s.cells[0].length_m, 1609.344 / 8, 1e-9);
   EXPECT_NEAR(s.cells[0].free_flow_speed_kph, 60 * kMph_kph, 1e-9);
-  EXPECT_NEAR(s.cells[0].jam_density_vpkm_per_lane, 200 / kMph_kph, 1e-9);  // veh/mi -> veh/km
+  // 200 veh/mi and 15 mph disagree (C / (k_jam - C/vf) = 12 mph): the congestion speed is kept
+  // and the diagram is the triangle it defines (the import warns).
+  EXPECT_EQ(s.cells[0].jam_density_vpkm_per_lane, 0.0);
+  EXPECT_NEAR(s.cells[0].congestion_speed_kph, 15 * kMph_kph, 1e-9);
   EXPECT_NEAR(s.cells[0].capacity_drop, 100.0 / 2000.0, 1e-12);
   EXPECT_NEAR(s.cells[8].free_flow_speed_kph, 60 * kMph_kph, 1e-9);  // link 2: BeATS default
   EXPECT_NEAR(s.cells[8].capacity_vph_per_lane, 2400, 1e-9);

@@ -149,6 +149,7 @@ TEST(ScenarioYaml, WriteThenLoadGivesTheSameScenario) {
     c.free_flow_speed_kph = 67 * 1.609344;
     c.congestion_speed_kph = 19 * 1.609344;
     c.jam_density_vpkm_per_lane = i == 3 ? 131.123456789 : 0.0;
+    if (i == 3) c.congestion_speed_kph = c.congestion_wave_kph();  // one diagram: they agree
     c.capacity_drop = i == 5 ? 0.07 : 0.0;
     s.cells.push_back(c);
   }

@@ -86,10 +86,11 @@ std::vector<ComparisonRow> compare(const std::vector<Evaluation>& evals) {
     }
     rows.push_back(r);
   }
-  const ComparisonRow *norm = nullptr, *alinea = nullptr;
+  const ComparisonRow *norm = nullptr, *alinea = nullptr, *optimal = nullptr;
   for (const auto& r : rows) {
     if (lower(r.label) == "norm") norm = &r;
     if (lower(r.label) == "alinea") alinea = &r;
+    if (lower(r.label) == "optimal") optimal = &r;
   }
   if (norm && norm->traffic) {
     // Paired over the evaluation days (every approach sees the same seeds): the 95 % interval of
@@ -111,6 +112,9 @@ std::vector<ComparisonRow> compare(const std::vector<Evaluation>& evals) {
         r.share_of_alinea_vht = (norm->vht.mean - r.vht.mean) / (norm->vht.mean - alinea->vht.mean);
       if (alinea && alinea->vmt.mean != norm->vmt.mean)
         r.share_of_alinea_vmt = (r.vmt.mean - norm->vmt.mean) / (alinea->vmt.mean - norm->vmt.mean);
+      if (optimal && optimal->vht.mean != norm->vht.mean)
+        r.share_of_optimal_vht =
+            (norm->vht.mean - r.vht.mean) / (norm->vht.mean - optimal->vht.mean);
     }
   }
   return rows;
@@ -121,18 +125,19 @@ std::string format_table(const std::vector<ComparisonRow>& rows) {
   char line[512];
   const bool traffic = !rows.empty() && rows.front().traffic;
   if (traffic) {
-    std::snprintf(line, sizeof line, "%-14s %20s %22s %16s %18s %9s %16s %9s %8s %20s\n",
+    std::snprintf(line, sizeof line, "%-14s %20s %22s %16s %18s %9s %16s %9s %8s %8s %20s\n",
                   "approach", "veh.hr (lower)", "veh.mi (higher)", "speed mph", "delay veh.hr",
-                  "dVHT%", "paired dVHT%", "dVMT%", "ALINEA%", "return");
+                  "dVHT%", "paired dVHT%", "dVMT%", "ALINEA%", "Opt%", "return");
     os << line;
     for (const auto& r : rows) {
-      std::snprintf(line, sizeof line, "%-14s %20s %22s %16s %18s %9s %16s %9s %8s %20s\n",
+      std::snprintf(line, sizeof line, "%-14s %20s %22s %16s %18s %9s %16s %9s %8s %8s %20s\n",
                     r.label.c_str(), fmt_interval(r.vht, 0).c_str(),
                     fmt_interval(r.vmt, 0).c_str(), fmt_interval(r.speed, 2).c_str(),
                     fmt_interval(r.delay, 0).c_str(), fmt(r.vht_change_pct, 2).c_str(),
                     fmt_interval(r.vht_change_paired, 2).c_str(),
                     fmt(r.vmt_change_pct, 2).c_str(),
-                    fmt(100.0 * r.share_of_alinea_vht, 0).c_str(), fmt_interval(r.ret, 2).c_str());
+                    fmt(100.0 * r.share_of_alinea_vht, 0).c_str(),
+                    fmt(100.0 * r.share_of_optimal_vht, 0).c_str(), fmt_interval(r.ret, 2).c_str());
       os << line;
     }
   } else {
@@ -151,15 +156,16 @@ std::string format_markdown(const std::vector<ComparisonRow>& rows) {
   std::ostringstream os;
   os << "| approach | veh.hr (lower better) | veh.mi (higher better) | speed (mph) | delay "
         "(veh.hr) | dVHT vs NoRM | paired dVHT per day | dVMT vs NoRM | share of ALINEA's VHT "
-        "gain | return |\n"
-     << "|---|---|---|---|---|---|---|---|---|---|\n";
+        "gain | share of the optimal VHT gain | return |\n"
+     << "|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& r : rows) {
     os << "| " << r.label << " | " << fmt_interval(r.vht, 0) << " | "
        << fmt_interval(r.vmt, 0) << " | " << fmt_interval(r.speed, 2) << " | "
        << fmt_interval(r.delay, 0) << " | " << fmt(r.vht_change_pct, 2) << " % | "
        << fmt_interval(r.vht_change_paired, 2) << " % | "
        << fmt(r.vmt_change_pct, 2) << " % | " << fmt(100.0 * r.share_of_alinea_vht, 0)
-       << " % | " << fmt_interval(r.ret, 2) << " |\n";
+       << " % | " << fmt(100.0 * r.share_of_optimal_vht, 0) << " % | "
+       << fmt_interval(r.ret, 2) << " |\n";
   }
   return os.str();
 }
@@ -169,14 +175,14 @@ void write_comparison_csv(const std::vector<ComparisonRow>& rows, const std::str
       "approach,return_mean,return_ci95,vht_mean,vht_ci95,vmt_mean,vmt_ci95,speed_mean,"
       "speed_ci95,delay_mean,delay_ci95,vht_change_pct,vht_change_paired_mean,"
       "vht_change_paired_ci95,vmt_change_pct,share_of_alinea_vht,"
-      "share_of_alinea_vmt\n";
+      "share_of_alinea_vmt,share_of_optimal_vht\n";
   for (const auto& r : rows) {
     out += r.label;
     for (double v : {r.ret.mean, r.ret.half_width, r.vht.mean, r.vht.half_width, r.vmt.mean,
                      r.vmt.half_width, r.speed.mean, r.speed.half_width, r.delay.mean,
                      r.delay.half_width, r.vht_change_pct, r.vht_change_paired.mean,
                      r.vht_change_paired.half_width, r.vmt_change_pct,
-                     r.share_of_alinea_vht, r.share_of_alinea_vmt})
+                     r.share_of_alinea_vht, r.share_of_alinea_vmt, r.share_of_optimal_vht})
       out += "," + format_number(v);
     out += "\n";
   }

@@ -1,7 +1,7 @@
 #pragma once
 // Deterministic evaluation of controllers over K seeds, and the paper's comparison table
 // (Table "Aggregated scores"): VHT, VMT, average speed and delay as mean and 95 % interval,
-// the change against NoRM and the share of ALINEA's improvement reached.
+// the change against NoRM and the shares of ALINEA's and of the optimal plan's improvement.
 #include <cmath>
 #include <memory>
 #include <string>
@@ -33,6 +33,7 @@ struct ComparisonRow {
   double vht_change_pct = NAN, vmt_change_pct = NAN;  // against NoRM
   Interval vht_change_paired{NAN, NAN};  // % per evaluation day against NoRM, paired
   double share_of_alinea_vht = NAN, share_of_alinea_vmt = NAN;  // (NoRM - x) / (NoRM - ALINEA)
+  double share_of_optimal_vht = NAN;  // (NoRM - x) / (NoRM - Optimal), with an "Optimal" row
 };
 
 std::vector<ComparisonRow> compare(const std::vector<Evaluation>& evals);

@@ -5,6 +5,7 @@
 #include "agents/controllers/controllers.hpp"
 #include "core/checkpoint.hpp"
 #include "core/log.hpp"
+#include "experiments/optimal_row.hpp"
 
 namespace lwrl {
 
@@ -12,6 +13,7 @@ std::string display_label(const std::string& name) {
   if (name == "norm") return "NoRM";
   if (name == "alinea") return "ALINEA";
   if (name == "fixed") return "Fixed";
+  if (name == "optimal") return "Optimal";
   return name;
 }
 
@@ -26,6 +28,16 @@ std::vector<Evaluation> evaluate_experiment(
     evals.back().label = display_label(name);
     log().info("evaluated {} over {} episodes", evals.back().label, episodes);
   }
+  if (exp.env_type == "freeway") {  // the yardstick: the optimal plan of the noise-free day
+    if (optimal_available()) {
+      auto c = make_optimal_controller(*env);
+      evals.push_back(evaluate(exp.eval_env_factory, *c, episodes, exp.eval.seed));
+      evals.back().label = display_label("optimal");
+      log().info("evaluated Optimal over {} episodes", episodes);
+    } else {
+      log().warn("{}", optimal_note());
+    }
+  }
   for (const auto& [label, c] : learned) {
     evals.push_back(evaluate(exp.eval_env_factory, *c, episodes, exp.eval.seed));
     evals.back().label = label;
@@ -39,9 +51,12 @@ std::string write_report(const std::vector<Evaluation>& evals, const std::string
   std::filesystem::create_directories(dir);
   const auto rows = compare(evals);
   write_comparison_csv(rows, dir + "/" + stem + ".csv");
-  atomic_write(dir + "/" + stem + ".md", format_markdown(rows));
   write_evaluation_traces(evals, dir);
-  return format_table(rows);
+  bool has_optimal = false;
+  for (const auto& e : evals) has_optimal |= e.label == display_label("optimal");
+  const std::string note = has_optimal ? "\n" + optimal_note() + "\n" : "";
+  atomic_write(dir + "/" + stem + ".md", format_markdown(rows) + note);
+  return format_table(rows) + note;
 }
 
 }  // namespace lwrl

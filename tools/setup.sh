@@ -8,6 +8,7 @@ PKGS=(
   libtorch-dev libopenblas0-pthread
   libeigen3-dev libyaml-cpp-dev libspdlog-dev libfmt-dev
   libgtest-dev libgmock-dev libcli11-dev libpugixml-dev libbenchmark-dev
+  coinor-libclp-dev
   python3-torch python3-numpy python3-matplotlib
   openmpi-bin libopenmpi-dev
   clang libclang-rt-14-dev llvm

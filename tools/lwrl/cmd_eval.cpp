@@ -57,7 +57,7 @@ void add_eval(CLI::App& app, Action& run) {
       ->check(CLI::ExistingDirectory);
   c->add_option("--policy", a->policy, "A TorchScript policy.pt")->check(CLI::ExistingFile);
   c->add_option("--controller", a->controller, "An expert controller")
-      ->check(CLI::IsMember({"norm", "alinea", "fixed"}));
+      ->check(CLI::IsMember({"norm", "alinea", "fixed", "optimal"}));
   c->add_option("--env", a->env, "Experiment YAML giving the env (default RUN_DIR/config.yaml)")
       ->check(CLI::ExistingFile);
   c->add_option("--set", a->sets, "Override a key of the experiment (repeatable)");

@@ -2,6 +2,7 @@
 
 #include "agents/controllers/controllers.hpp"
 #include "agents/policies/export.hpp"
+#include "experiments/optimal_row.hpp"
 #include "experiments/report.hpp"
 
 namespace lwrl::cli {
@@ -14,6 +15,7 @@ std::unique_ptr<Controller> load_policy(const std::string& policy_pt, const Expe
 
 std::unique_ptr<Controller> load_expert(const std::string& name, const Experiment& exp) {
   const auto env = exp.eval_env_factory();
+  if (name == "optimal") return make_optimal_controller(*env);
   return make_controller(name, exp.eval.section.optional_section(name), *env);
 }
 

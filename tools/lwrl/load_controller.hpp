@@ -1,6 +1,6 @@
 #pragma once
 // The controller named on the command line: a run directory's or a file's policy.pt, or an
-// expert controller (norm | fixed | alinea).
+// expert controller (norm | fixed | alinea | optimal: the metering LP's plan, needs CLP).
 #include <memory>
 #include <string>
 

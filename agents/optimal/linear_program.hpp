@@ -1,0 +1,64 @@
+#pragma once
+// A linear program in the form the solvers take: min c^T x subject to row_lo <= A x <= row_hi
+// and col_lo <= x <= col_hi, A kept as (row, column, value) triplets. Built column by column
+// and row by row by the metering LP (metering_lp.cpp), solved by solve_lp (clp_solver.cpp).
+#include <cstddef>
+#include <initializer_list>
+#include <limits>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace lwrl {
+
+struct LinearProgram {
+  static constexpr double kInf = std::numeric_limits<double>::infinity();
+  std::vector<double> col_lo, col_hi, cost;
+  std::vector<double> row_lo, row_hi;
+  std::vector<int> entry_row, entry_col;
+  std::vector<double> entry_value;
+
+  int add_col(double lo, double hi, double c) {
+    col_lo.push_back(lo);
+    col_hi.push_back(hi);
+    cost.push_back(c);
+    return static_cast<int>(cost.size()) - 1;
+  }
+  // lo <= sum coef x_col <= hi.
+  void add_row(double lo, double hi, std::initializer_list<std::pair<int, double>> terms) {
+    add_row_begin(lo, hi);
+    for (const auto& [col, coef] : terms) add_term(col, coef);
+  }
+  void add_row_begin(double lo, double hi) {
+    row_lo.push_back(lo);
+    row_hi.push_back(hi);
+  }
+  void add_term(int col, double coef) {  // to the last row added
+    if (coef == 0) return;
+    entry_row.push_back(static_cast<int>(row_lo.size()) - 1);
+    entry_col.push_back(col);
+    entry_value.push_back(coef);
+  }
+  std::size_t num_cols() const { return cost.size(); }
+  std::size_t num_rows() const { return row_lo.size(); }
+  std::size_t num_entries() const { return entry_value.size(); }
+};
+
+struct LpSolution {
+  std::vector<double> x;
+  double objective = 0;
+  int iterations = 0;
+  double seconds = 0;
+};
+
+struct LpSolveOptions {
+  std::string method = "dual";  // "dual" simplex, "primal" simplex or "barrier"
+  int log_level = 0;            // CLP's message level (0: silent)
+};
+
+// Solves with COIN-OR CLP. An infeasible or unbounded program, or one the solver gives up on,
+// throws InputError naming `what` and the status.
+LpSolution solve_lp(const LinearProgram& lp, const std::string& what,
+                    const LpSolveOptions& options = {});
+
+}  // namespace lwrl

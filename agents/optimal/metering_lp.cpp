@@ -1,0 +1,316 @@
+// The metering LP (Gomes and Horowitz 2006, section 3) over cell groups and LP steps:
+//   n_g(k+1) = n_g(k) + in_g(k) - f_g(k)                 conservation, in_g = bbar f_{g-1} + sum r
+//   f_g(k) <= vf dt/L n_g(k),  f_g(k) <= F_g dt          sending (free flow) and capacity
+//   in_g(k) <= w dt/L (n_jam - n_g(k)),  in_g(k) <= F_g dt   receiving (congestion)
+//   q_j(k+1) = q_j(k) + d_j(k) - r_j(k),  r_j <= q_j + d_j,  r_j <= R_j dt,  r_j <= c_j dt
+//   r_min <= c_j(decision) <= r_max,  q_j <= queue limit
+//   min sum_k [sum_g n_g(k) + sum_j q_j(k)] - eps sum_k (K - k)/K (flows)  (+ congestion penalty)
+// bbar = 1 - the off-ramp split of the upstream group (a FIFO diverge: the off-ramp flow is
+// beta f, so the off-ramp also waits when the mainline cannot receive).
+#include "agents/optimal/metering_lp.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <string>
+
+#include "core/error.hpp"
+#include "envs/ctm/ctm.hpp"
+
+namespace lwrl {
+namespace {
+
+struct CellFd {
+  double length_m, vf_kph, w_kph, cap_vph, jam_veh;
+};
+
+CellFd cell_fd(const Cell& c) {
+  const double kc = c.critical_density(), kj = c.jam_density();
+  return {c.length_m, c.free_flow_speed_kph, c.capacity_vph_per_lane / (kj - kc),
+          c.capacity_vph_per_lane * c.lanes, kj * c.lanes * c.length_m / 1000.0};
+}
+
+bool is_multiple(double a, double b) {
+  const double r = a / b;
+  return r >= 1 - 1e-9 && std::abs(r - std::round(r)) < 1e-9;
+}
+
+[[noreturn]] void bad(const MeteringProblem& p, const std::string& what) {
+  throw InputError("optimal metering LP (scenario '" + p.scenario.name + "'): " + what);
+}
+
+double resolve_lp_dt(const MeteringProblem& p, const MeteringLpOptions& o) {
+  const double sim = p.scenario.sim_dt_s;
+  if (o.lp_dt_s > 0) {
+    if (!is_multiple(o.lp_dt_s, sim) || !is_multiple(p.decision_dt_s, o.lp_dt_s))
+      bad(p, "lp_dt_s " + std::to_string(o.lp_dt_s) + " must be a multiple of sim_dt_s " +
+                 std::to_string(sim) + " and divide decision_dt_s " +
+                 std::to_string(p.decision_dt_s));
+    return o.lp_dt_s;
+  }
+  const double half = p.decision_dt_s / 2;
+  return is_multiple(half, sim) ? half : sim;
+}
+
+}  // namespace
+
+// Consecutive cells joined until the group is at least as long as the fastest wave travels in
+// one LP step (CFL); a group closes at a ramp or lane change once long enough, and at twice
+// that length in any case. Free-flow and wave speeds are length-weighted harmonic means (the
+// group's travel time is the sum of its cells'), the capacity is the lowest of its cells.
+std::vector<LpCellGroup> group_cells(const Scenario& s, double lp_dt_s) {
+  const std::size_t N = s.cells.size();
+  double vmax = 0;
+  for (const Cell& c : s.cells) {
+    const CellFd fd = cell_fd(c);
+    vmax = std::max({vmax, fd.vf_kph, fd.w_kph});
+  }
+  const double lmin = vmax / 3.6 * lp_dt_s * (1 - 1e-12);
+  std::vector<char> boundary_after(N, 0);  // a group may end after this cell
+  for (const OffRamp& r : s.off_ramps) boundary_after[r.cell] = 1;
+  for (const OnRamp& r : s.on_ramps)
+    if (r.cell > 0) boundary_after[r.cell - 1] = 1;
+  for (std::size_t i = 0; i + 1 < N; ++i)
+    if (s.cells[i].lanes != s.cells[i + 1].lanes) boundary_after[i] = 1;
+
+  std::vector<std::pair<int, int>> spans;
+  std::size_t first = 0;
+  double len = 0;
+  for (std::size_t i = 0; i < N; ++i) {
+    len += s.cells[i].length_m;
+    const bool last = i + 1 == N;
+    const bool long_enough = len >= lmin;
+    const bool too_long_next = !last && len + s.cells[i + 1].length_m > 2 * lmin;
+    if (last || (long_enough && (boundary_after[i] || too_long_next))) {
+      spans.push_back({static_cast<int>(first), static_cast<int>(i)});
+      first = i + 1;
+      len = 0;
+    }
+  }
+  // A short last group joins the one before it.
+  if (spans.size() > 1) {
+    double last_len = 0;
+    for (int i = spans.back().first; i <= spans.back().second; ++i) last_len += s.cells[i].length_m;
+    if (last_len < lmin) {
+      spans[spans.size() - 2].second = spans.back().second;
+      spans.pop_back();
+    }
+  }
+  std::vector<LpCellGroup> groups;
+  const double h = lp_dt_s / 3600.0;
+  for (const auto& [a, b] : spans) {
+    double L = 0, t_ff = 0, t_w = 0, cap = LinearProgram::kInf, jam = 0;
+    for (int i = a; i <= b; ++i) {
+      const CellFd fd = cell_fd(s.cells[i]);
+      L += fd.length_m;
+      t_ff += fd.length_m / fd.vf_kph;
+      t_w += fd.length_m / fd.w_kph;
+      cap = std::min(cap, fd.cap_vph);
+      jam += fd.jam_veh;
+    }
+    const double L_km = L / 1000.0, vf = L / t_ff, w = L / t_w;
+    LpCellGroup g;
+    g.first_cell = a;
+    g.last_cell = b;
+    g.vf_frac = vf * h / L_km;
+    g.w_frac = w * h / L_km;
+    g.capacity_veh = cap * h;
+    g.jam_veh = jam;
+    g.critical_veh = cap * L_km / vf;
+    groups.push_back(g);
+  }
+  return groups;
+}
+
+MeteringPlan plan_optimal_metering(const MeteringProblem& p, const MeteringLpOptions& o) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const Scenario& s = p.scenario;
+  { Ctm check(s); }  // the CTM's own validation of the scenario (InputError)
+  if (p.metered.empty()) bad(p, "the scenario has no metered on-ramp: there is nothing to plan");
+  const std::size_t A = p.metered.size(), J = s.on_ramps.size();
+  if (p.r_min_vph.size() != A || p.r_max_vph.size() != A)
+    bad(p, "expected one r_min and one r_max per metered ramp (" + std::to_string(A) + ")");
+  for (std::size_t a = 0; a < A; ++a) {
+    if (p.metered[a] < 0 || p.metered[a] >= static_cast<int>(J))
+      bad(p, "metered ramp index " + std::to_string(p.metered[a]) + " is not an on-ramp");
+    if (!(p.r_min_vph[a] >= 0 && p.r_min_vph[a] <= p.r_max_vph[a]))
+      bad(p, "metered ramp " + std::to_string(a) + ": need 0 <= r_min <= r_max");
+  }
+  if (!is_multiple(p.decision_dt_s, s.sim_dt_s))
+    bad(p, "decision_dt_s must be a multiple of sim_dt_s");
+  if (!is_multiple(p.duration_s, p.decision_dt_s))
+    bad(p, "duration_s must be a multiple of decision_dt_s");
+  if (!(o.flow_weight >= 0) || !(o.congestion_penalty >= 0))
+    bad(p, "flow_weight and congestion_penalty must be non-negative");
+  const double dt = resolve_lp_dt(p, o), h = dt / 3600.0;
+  const int fine = static_cast<int>(std::lround(dt / s.sim_dt_s));
+  const int per_decision = static_cast<int>(std::lround(p.decision_dt_s / dt));
+  const int D = static_cast<int>(std::lround(p.duration_s / p.decision_dt_s));
+  const int K = D * per_decision;
+  const std::vector<LpCellGroup> G = group_cells(s, dt);
+  const std::size_t NG = G.size(), N = s.cells.size();
+  std::vector<int> group_of(N);
+  for (std::size_t g = 0; g < NG; ++g)
+    for (int i = G[g].first_cell; i <= G[g].last_cell; ++i) group_of[i] = static_cast<int>(g);
+  std::vector<int> action_of(J, -1);
+  for (std::size_t a = 0; a < A; ++a) action_of[p.metered[a]] = static_cast<int>(a);
+
+  // Initial state, summed over each group.
+  if (!p.vehicles.empty() && p.vehicles.size() != N) bad(p, "initial state: one value per cell");
+  if (!p.queues.empty() && p.queues.size() != J) bad(p, "initial state: one queue per on-ramp");
+  std::vector<double> n0(NG, 0.0), q0(J, 0.0);
+  for (std::size_t i = 0; i < p.vehicles.size(); ++i) n0[group_of[i]] += p.vehicles[i];
+  for (std::size_t j = 0; j < p.queues.size(); ++j) q0[j] = p.queues[j];
+
+  // Arrivals per LP step (the CTM's fine steps summed) and mean split ratios.
+  auto arrivals = [&](const Profile& prof, int k) {
+    double v = 0;
+    for (int f = 0; f < fine; ++f) v += prof.at(p.start_s + k * dt + f * s.sim_dt_s);
+    return v * s.sim_dt_s / 3600.0;
+  };
+  auto mean_split = [&](const Profile& prof, int k) {
+    double v = 0;
+    for (int f = 0; f < fine; ++f) v += prof.at(p.start_s + k * dt + f * s.sim_dt_s);
+    return v / fine;
+  };
+
+  LinearProgram lp;
+  const double inf = LinearProgram::kInf;
+  // State columns k = 0..K (k = 0 fixed; k = K carries no cost).
+  std::vector<std::vector<int>> n(K + 1, std::vector<int>(NG)), q(K + 1, std::vector<int>(J));
+  std::vector<int> Q(K + 1);
+  for (int k = 0; k <= K; ++k) {
+    const double c = k < K ? 1.0 : 0.0;
+    for (std::size_t g = 0; g < NG; ++g)
+      n[k][g] = k == 0 ? lp.add_col(n0[g], n0[g], c) : lp.add_col(0, G[g].jam_veh, c);
+    for (std::size_t j = 0; j < J; ++j) {
+      const double limit = o.queue_limits ? s.on_ramps[j].queue_limit_veh : inf;
+      q[k][j] = k == 0 ? lp.add_col(q0[j], q0[j], c) : lp.add_col(0, limit, c);
+    }
+    Q[k] = k == 0 ? lp.add_col(p.upstream_queue, p.upstream_queue, c) : lp.add_col(0, inf, c);
+  }
+  // Metering rates per decision (veh/h).
+  std::vector<std::vector<int>> rate(D, std::vector<int>(A));
+  for (int d = 0; d < D; ++d)
+    for (std::size_t a = 0; a < A; ++a) rate[d][a] = lp.add_col(p.r_min_vph[a], p.r_max_vph[a], 0);
+
+  std::vector<std::vector<int>> f_col(K, std::vector<int>(NG)), r_col(K, std::vector<int>(J));
+  std::vector<int> u_col(K);
+  std::vector<std::vector<double>> bbar_k(K);
+  for (int k = 0; k < K; ++k) {
+    std::vector<int>& f = f_col[k];
+    std::vector<int>& r = r_col[k];
+    std::vector<double>& bbar = bbar_k[k];
+    bbar.assign(NG, 1.0);
+    const double reward = -o.flow_weight * (K - k) / K;
+    // Off-ramp splits of each group; a group's outflow is capped by its off-ramps' capacity.
+    std::vector<double> f_cap(NG);
+    for (std::size_t g = 0; g < NG; ++g) f_cap[g] = G[g].capacity_veh;
+    for (const OffRamp& off : s.off_ramps) {
+      const double beta = mean_split(off.split, k);
+      const int g = group_of[off.cell];
+      bbar[g] -= beta;
+      if (beta > 0) f_cap[g] = std::min(f_cap[g], off.capacity_vph * h / beta);
+    }
+    for (double& b : bbar) b = std::max(b, 0.0);
+    for (std::size_t g = 0; g < NG; ++g) f[g] = lp.add_col(0, f_cap[g], reward);
+    const int fu = u_col[k] = lp.add_col(0, inf, reward);
+    for (std::size_t j = 0; j < J; ++j) {
+      const OnRamp& ramp = s.on_ramps[j];
+      const double d_j = arrivals(ramp.demand_vph, k);
+      const int a = action_of[j];
+      // A metered ramp discharges at least min(r_min, arrivals): the CTM's meter never holds a
+      // ramp below r_min (unless the merge itself is congested, which the plan avoids).
+      const double lo = a >= 0 ? std::min({p.r_min_vph[a] * h, d_j, ramp.capacity_vph * h}) : 0;
+      r[j] = lp.add_col(lo, ramp.capacity_vph * h, reward);
+      lp.add_row(-inf, d_j, {{r[j], 1}, {q[k][j], -1}});                  // r <= q + d
+      lp.add_row(d_j, d_j, {{q[k + 1][j], 1}, {q[k][j], -1}, {r[j], 1}});  // queue balance
+      if (a >= 0) lp.add_row(-inf, 0, {{r[j], 1}, {rate[k / per_decision][a], -h}});
+    }
+    const double d_up = arrivals(s.mainline_demand_vph, k);
+    lp.add_row(-inf, d_up, {{fu, 1}, {Q[k], -1}});
+    lp.add_row(d_up, d_up, {{Q[k + 1], 1}, {Q[k], -1}, {fu, 1}});
+    for (std::size_t g = 0; g < NG; ++g) {
+      // Inflow terms of group g: the upstream flow (after the diverge) and its on-ramps.
+      auto add_inflow = [&](double sign) {
+        if (g == 0) lp.add_term(fu, sign);
+        else lp.add_term(f[g - 1], sign * bbar[g - 1]);
+        for (std::size_t j = 0; j < J; ++j)
+          if (group_of[s.on_ramps[j].cell] == static_cast<int>(g)) lp.add_term(r[j], sign);
+      };
+      lp.add_row_begin(0, 0);  // conservation
+      lp.add_term(n[k + 1][g], 1);
+      lp.add_term(n[k][g], -1);
+      lp.add_term(f[g], 1);
+      add_inflow(-1);
+      lp.add_row(-inf, 0, {{f[g], 1}, {n[k][g], -G[g].vf_frac}});  // sending
+      lp.add_row_begin(-inf, G[g].w_frac * G[g].jam_veh);          // receiving
+      add_inflow(1);
+      lp.add_term(n[k][g], G[g].w_frac);
+      lp.add_row_begin(-inf, G[g].capacity_veh);                   // capacity of the inflow
+      add_inflow(1);
+      if (k > 0 && o.congestion_penalty > 0) {  // e >= n - n_crit
+        const int e = lp.add_col(0, inf, o.congestion_penalty);
+        lp.add_row(-G[g].critical_veh, inf, {{e, 1}, {n[k][g], -1}});
+      }
+    }
+  }
+  const double build_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const LpSolution sol = solve_lp(lp, "optimal metering LP (scenario '" + s.name + "')", o.solver);
+
+  MeteringPlan plan;
+  plan.lp_dt_s = dt;
+  plan.groups = static_cast<int>(NG);
+  plan.steps = K;
+  plan.rows = lp.num_rows();
+  plan.cols = lp.num_cols();
+  plan.build_s = build_s;
+  plan.solve_s = sol.seconds;
+  plan.iterations = sol.iterations;
+  plan.lp_objective = sol.objective;
+  for (int k = 0; k < K; ++k) {
+    double veh = sol.x[Q[k]];
+    for (std::size_t g = 0; g < NG; ++g) veh += sol.x[n[k][g]];
+    for (std::size_t j = 0; j < J; ++j) veh += sol.x[q[k][j]];
+    plan.lp_vht += veh * h;
+  }
+  // The replayed rate of a decision: the largest rate any of its LP steps needs. Where the
+  // merge is free that is the LP's ramp flow; where the merge is full and the LP holds the
+  // mainline below its sending S (flow f), envs/ctm's proportional node model gives each input
+  // its demand x supply / total demand, so the ramp must demand r S / f to receive r.
+  plan.rate_vph.assign(D, std::vector<double>(A, 0.0));
+  std::vector<double> inflow(NG), sending(NG), upstream(NG);
+  for (int k = 0; k < K; ++k) {
+    const int d = k / per_decision;
+    for (std::size_t g = 0; g < NG; ++g) {
+      if (g == 0) {
+        upstream[g] = sol.x[u_col[k]];
+        sending[g] = sol.x[Q[k]] + arrivals(s.mainline_demand_vph, k);
+      } else {
+        upstream[g] = sol.x[f_col[k][g - 1]];
+        sending[g] = std::min(G[g - 1].vf_frac * sol.x[n[k][g - 1]], G[g - 1].capacity_veh);
+      }
+      inflow[g] = (g == 0 ? 1.0 : bbar_k[k][g - 1]) * upstream[g];
+    }
+    for (std::size_t j = 0; j < J; ++j) inflow[group_of[s.on_ramps[j].cell]] += sol.x[r_col[k][j]];
+    for (std::size_t j = 0; j < J; ++j) {
+      const int a = action_of[j];
+      if (a < 0) continue;
+      const std::size_t g = static_cast<std::size_t>(group_of[s.on_ramps[j].cell]);
+      const double supply =
+          std::min(G[g].w_frac * (G[g].jam_veh - sol.x[n[k][g]]), G[g].capacity_veh);
+      const bool merge_full = inflow[g] >= supply - 1e-6 * std::max(1.0, supply);
+      double rate = sol.x[r_col[k][j]] / h;
+      if (merge_full && upstream[g] < sending[g])
+        rate = upstream[g] > 0 ? rate * sending[g] / upstream[g] : p.r_max_vph[a];
+      plan.rate_vph[d][a] = std::max(plan.rate_vph[d][a], rate);
+    }
+  }
+  for (auto& row : plan.rate_vph)
+    for (std::size_t a = 0; a < A; ++a)
+      row[a] = std::clamp(row[a], p.r_min_vph[a], p.r_max_vph[a]);
+  return plan;
+}
+
+}  // namespace lwrl

@@ -1,0 +1,60 @@
+// optimal_lp_bench [SCENARIO] [--lp-dt S] [--method dual|primal|barrier]: solves the optimal
+// metering LP of the freeway env on SCENARIO (default i210e: 12:00-16:00 after the 30 min
+// warm-up, decisions of 32 s, noise-free day), prints its size and times, then replays the plan
+// on the CTM and compares the VHT with the LP's and with NoRM, ALINEA and a fixed rate.
+#include <cstdio>
+#include <cstdlib>
+#include <exception>
+#include <string>
+#include <vector>
+
+#include "agents/controllers/controllers.hpp"
+#include "agents/optimal/optimal_controller.hpp"
+#include "core/episode.hpp"
+#include "core/error.hpp"
+#include "envs/freeway/freeway.hpp"
+
+using namespace lwrl;
+
+int main(int argc, char** argv) {
+  try {
+    FreewayConfig fc;
+    fc.demand_noise = 0;
+    MeteringLpOptions lo;
+    for (int i = 1; i < argc; ++i) {
+      const std::string a = argv[i];
+      if (a == "--lp-dt" && i + 1 < argc) lo.lp_dt_s = std::atof(argv[++i]);
+      else if (a == "--method" && i + 1 < argc) lo.solver.method = argv[++i];
+      else if (a == "--log") lo.solver.log_level = 1;
+      else if (!a.empty() && a[0] != '-') fc.scenario = a;
+      else throw InputError("usage: optimal_lp_bench [SCENARIO] [--lp-dt S] [--method M] [--log]");
+    }
+    auto env = make_freeway(fc);
+    OptimalController optimal(*env, lo);
+    const MeteringPlan& p = optimal.plan();
+    std::printf("scenario %s: %zu cells, %zu metered ramps, %d decisions\n",
+                env->scenario().name.c_str(), env->scenario().cells.size(),
+                env->metered_ramps().size(), env->spec().horizon);
+    std::printf("LP: dt %.0f s, %d cell groups, %d steps, %zu rows, %zu columns, %d iterations\n",
+                p.lp_dt_s, p.groups, p.steps, p.rows, p.cols, p.iterations);
+    std::printf("LP build %.2f s, solve %.2f s (%s)\n", p.build_s, p.solve_s,
+                lo.solver.method.c_str());
+    const double replay = run_episode(*env, optimal, 0).metrics.vht();
+    std::printf("VHT: LP %.1f, replayed on the CTM %.1f veh.h, gap %+.3f %%\n", p.lp_vht, replay,
+                100.0 * (replay - p.lp_vht) / p.lp_vht);
+    const Config none = Config::from_string("{}");
+    for (const std::string name : {"norm", "alinea", "fixed"}) {
+      auto c = make_controller(name, none, *env);
+      const double vht = run_episode(*env, *c, 0).metrics.vht();
+      std::printf("VHT %-7s %.1f veh.h (optimal %+.2f %%)\n", name.c_str(), vht,
+                  100.0 * (replay - vht) / vht);
+    }
+    return 0;
+  } catch (const InputError& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return 1;
+  }
+}

@@ -54,46 +54,59 @@ double resolve_lp_dt(const MeteringProblem& p, const MeteringLpOptions& o) {
 
 }  // namespace
 
-// Consecutive cells joined until the group is at least as long as the fastest wave travels in
-// one LP step (CFL); a group closes at a ramp or lane change once long enough, and at twice
-// that length in any case. Free-flow and wave speeds are length-weighted harmonic means (the
-// group's travel time is the sum of its cells'), the capacity is the lowest of its cells.
+// Cells joined into groups at least as long as the fastest wave travels in one LP step (CFL).
+// A group never spans a change of the lane count (its capacity, the lowest of its cells', would
+// otherwise cut the wider part): the corridor is cut into runs of equal lanes, and each run into
+// as many groups of near-equal cell counts as its length allows (a run shorter than that joins
+// the next). Free-flow and wave speeds are length-weighted harmonic means (the group's travel
+// time is the sum of its cells'), jam vehicles the sum.
 std::vector<LpCellGroup> group_cells(const Scenario& s, double lp_dt_s) {
-  const std::size_t N = s.cells.size();
+  const int N = static_cast<int>(s.cells.size());
   double vmax = 0;
   for (const Cell& c : s.cells) {
     const CellFd fd = cell_fd(c);
     vmax = std::max({vmax, fd.vf_kph, fd.w_kph});
   }
   const double lmin = vmax / 3.6 * lp_dt_s * (1 - 1e-12);
-  std::vector<char> boundary_after(N, 0);  // a group may end after this cell
-  for (const OffRamp& r : s.off_ramps) boundary_after[r.cell] = 1;
-  for (const OnRamp& r : s.on_ramps)
-    if (r.cell > 0) boundary_after[r.cell - 1] = 1;
-  for (std::size_t i = 0; i + 1 < N; ++i)
-    if (s.cells[i].lanes != s.cells[i + 1].lanes) boundary_after[i] = 1;
-
-  std::vector<std::pair<int, int>> spans;
-  std::size_t first = 0;
-  double len = 0;
-  for (std::size_t i = 0; i < N; ++i) {
-    len += s.cells[i].length_m;
-    const bool last = i + 1 == N;
-    const bool long_enough = len >= lmin;
-    const bool too_long_next = !last && len + s.cells[i + 1].length_m > 2 * lmin;
-    if (last || (long_enough && (boundary_after[i] || too_long_next))) {
-      spans.push_back({static_cast<int>(first), static_cast<int>(i)});
-      first = i + 1;
-      len = 0;
-    }
+  // Runs of equal lanes, a short run joined to the next (the last to the one before).
+  std::vector<std::pair<int, int>> runs;
+  for (int i = 0; i < N; ++i)
+    if (i == 0 || s.cells[i].lanes != s.cells[i - 1].lanes) runs.push_back({i, i});
+    else runs.back().second = i;
+  auto length = [&](int a, int b) {
+    double L = 0;
+    for (int i = a; i <= b; ++i) L += s.cells[i].length_m;
+    return L;
+  };
+  std::vector<std::pair<int, int>> merged;
+  for (const auto& r : runs) {
+    if (!merged.empty() && length(merged.back().first, merged.back().second) < lmin)
+      merged.back().second = r.second;
+    else merged.push_back(r);
   }
-  // A short last group joins the one before it.
-  if (spans.size() > 1) {
-    double last_len = 0;
-    for (int i = spans.back().first; i <= spans.back().second; ++i) last_len += s.cells[i].length_m;
-    if (last_len < lmin) {
-      spans[spans.size() - 2].second = spans.back().second;
-      spans.pop_back();
+  if (merged.size() > 1 && length(merged.back().first, merged.back().second) < lmin) {
+    merged[merged.size() - 2].second = merged.back().second;
+    merged.pop_back();
+  }
+  // Each run into m groups, m = floor(length / lmin), cells shared out evenly (then lengthened
+  // one cell at a time if an uneven cell length left a group short).
+  std::vector<std::pair<int, int>> spans;
+  for (const auto& [a, b] : merged) {
+    const int cells = b - a + 1;
+    int m = std::max(1, static_cast<int>(length(a, b) / lmin));
+    for (;; --m) {
+      std::vector<std::pair<int, int>> part;
+      bool ok = true;
+      for (int t = 0, first = a; t < m; ++t) {
+        const int last = a + (cells * (t + 1)) / m - 1;
+        part.push_back({first, last});
+        ok &= length(first, last) >= lmin;
+        first = last + 1;
+      }
+      if (ok || m == 1) {
+        spans.insert(spans.end(), part.begin(), part.end());
+        break;
+      }
     }
   }
   std::vector<LpCellGroup> groups;
@@ -112,6 +125,7 @@ std::vector<LpCellGroup> group_cells(const Scenario& s, double lp_dt_s) {
     LpCellGroup g;
     g.first_cell = a;
     g.last_cell = b;
+    g.vf_kph = vf;
     g.vf_frac = vf * h / L_km;
     g.w_frac = w * h / L_km;
     g.capacity_veh = cap * h;
@@ -149,6 +163,9 @@ MeteringPlan plan_optimal_metering(const MeteringProblem& p, const MeteringLpOpt
   const int K = D * per_decision;
   const std::vector<LpCellGroup> G = group_cells(s, dt);
   const std::size_t NG = G.size(), N = s.cells.size();
+  for (const LpCellGroup& g : G)
+    if (g.vf_frac > 1 + 1e-9 || g.w_frac > 1 + 1e-9)
+      bad(p, "the corridor is shorter than one LP step of free flow: use a smaller lp_dt_s");
   std::vector<int> group_of(N);
   for (std::size_t g = 0; g < NG; ++g)
     for (int i = G[g].first_cell; i <= G[g].last_cell; ++i) group_of[i] = static_cast<int>(g);
@@ -189,10 +206,6 @@ MeteringPlan plan_optimal_metering(const MeteringProblem& p, const MeteringLpOpt
     }
     Q[k] = k == 0 ? lp.add_col(p.upstream_queue, p.upstream_queue, c) : lp.add_col(0, inf, c);
   }
-  // Metering rates per decision (veh/h).
-  std::vector<std::vector<int>> rate(D, std::vector<int>(A));
-  for (int d = 0; d < D; ++d)
-    for (std::size_t a = 0; a < A; ++a) rate[d][a] = lp.add_col(p.r_min_vph[a], p.r_max_vph[a], 0);
 
   std::vector<std::vector<int>> f_col(K, std::vector<int>(NG)), r_col(K, std::vector<int>(J));
   std::vector<int> u_col(K);
@@ -222,10 +235,11 @@ MeteringPlan plan_optimal_metering(const MeteringProblem& p, const MeteringLpOpt
       // A metered ramp discharges at least min(r_min, arrivals): the CTM's meter never holds a
       // ramp below r_min (unless the merge itself is congested, which the plan avoids).
       const double lo = a >= 0 ? std::min({p.r_min_vph[a] * h, d_j, ramp.capacity_vph * h}) : 0;
-      r[j] = lp.add_col(lo, ramp.capacity_vph * h, reward);
+      // The meter: r <= r_max dt (the replayed rate is read off the flows, below).
+      const double hi = (a >= 0 ? std::min(ramp.capacity_vph, p.r_max_vph[a]) : ramp.capacity_vph) * h;
+      r[j] = lp.add_col(lo, hi, reward);
       lp.add_row(-inf, d_j, {{r[j], 1}, {q[k][j], -1}});                  // r <= q + d
       lp.add_row(d_j, d_j, {{q[k + 1][j], 1}, {q[k][j], -1}, {r[j], 1}});  // queue balance
-      if (a >= 0) lp.add_row(-inf, 0, {{r[j], 1}, {rate[k / per_decision][a], -h}});
     }
     const double d_up = arrivals(s.mainline_demand_vph, k);
     lp.add_row(-inf, d_up, {{fu, 1}, {Q[k], -1}});

@@ -39,12 +39,13 @@ struct MeteringLpOptions {
   // capacity drop, so this tells it that mainline congestion costs more than a ramp queue.
   double congestion_penalty = 0.05;
   bool queue_limits = true;  // the scenario's queue_limit_veh as hard bounds
-  LpSolveOptions solver;
+  LpSolveOptions solver{"barrier"};  // the interior point method: far faster than simplex here
 };
 
 // A cell group of the LP (one cell when the LP step is the CTM step).
 struct LpCellGroup {
   int first_cell = 0, last_cell = 0;
+  double vf_kph = 0;
   double vf_frac = 0, w_frac = 0;   // vf dt / L and w dt / L
   double capacity_veh = 0;          // per LP step (the lowest of its cells)
   double jam_veh = 0, critical_veh = 0;

@@ -1,10 +1,12 @@
-// optimal_lp_bench [SCENARIO] [--lp-dt S] [--method dual|primal|barrier]: solves the optimal
+// optimal_lp_bench [SCENARIO] [--lp-dt S] [--method dual|primal|barrier] [--start-h H] [--hours H]
+// [--penalty P] [--no-drop] [--log]: solves the optimal
 // metering LP of the freeway env on SCENARIO (default i210e: 12:00-16:00 after the 30 min
 // warm-up, decisions of 32 s, noise-free day), prints its size and times, then replays the plan
 // on the CTM and compares the VHT with the LP's and with NoRM, ALINEA and a fixed rate.
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -13,6 +15,7 @@
 #include "core/episode.hpp"
 #include "core/error.hpp"
 #include "envs/freeway/freeway.hpp"
+#include "envs/scenario/builtin.hpp"
 
 using namespace lwrl;
 
@@ -21,15 +24,23 @@ int main(int argc, char** argv) {
     FreewayConfig fc;
     fc.demand_noise = 0;
     MeteringLpOptions lo;
+    bool no_drop = false;  // the scenario without its capacity drop (the LP's CTM)
     for (int i = 1; i < argc; ++i) {
       const std::string a = argv[i];
       if (a == "--lp-dt" && i + 1 < argc) lo.lp_dt_s = std::atof(argv[++i]);
       else if (a == "--method" && i + 1 < argc) lo.solver.method = argv[++i];
       else if (a == "--log") lo.solver.log_level = 1;
+      else if (a == "--no-drop") no_drop = true;
+      else if (a == "--start-h" && i + 1 < argc) fc.start_s = 3600 * std::atof(argv[++i]);
+      else if (a == "--hours" && i + 1 < argc) fc.duration_s = 3600 * std::atof(argv[++i]);
+      else if (a == "--penalty" && i + 1 < argc) lo.congestion_penalty = std::atof(argv[++i]);
       else if (!a.empty() && a[0] != '-') fc.scenario = a;
-      else throw InputError("usage: optimal_lp_bench [SCENARIO] [--lp-dt S] [--method M] [--log]");
+      else throw InputError("usage: optimal_lp_bench [SCENARIO] [--lp-dt S] [--method M] [--start-h H] [--hours H] [--penalty P] [--no-drop] [--log]");
     }
-    auto env = make_freeway(fc);
+    Scenario scenario = resolve_scenario(fc.scenario, fc.scenario_base_dir);
+    if (no_drop)
+      for (Cell& c : scenario.cells) c.capacity_drop = 0;
+    auto env = std::make_unique<Freeway>(fc, scenario);
     OptimalController optimal(*env, lo);
     const MeteringPlan& p = optimal.plan();
     std::printf("scenario %s: %zu cells, %zu metered ramps, %d decisions\n",

@@ -2,7 +2,7 @@
 # (torch-free). Built only when CLP is found (Debian: coinor-libclp-dev).
 find_package(PkgConfig QUIET)
 if(PkgConfig_FOUND)
-  pkg_check_modules(CLP QUIET IMPORTED_TARGET clp)
+  pkg_check_modules(CLP QUIET IMPORTED_TARGET GLOBAL clp)
 endif()
 if(NOT CLP_FOUND)
   message(STATUS "COIN-OR CLP not found: the optimal metering planner is not built")

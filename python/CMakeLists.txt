@@ -39,9 +39,20 @@ while(queue)
   get_target_property(srcs ${t} SOURCES)
   get_target_property(defs ${t} COMPILE_DEFINITIONS)
   get_target_property(libs ${t} LINK_LIBRARIES)
+  get_target_property(ilibs ${t} INTERFACE_LINK_LIBRARIES)
   if(NOT libs)
     set(libs "")
   endif()
+  # Libraries reached only through an interface (the env registry's env libraries); the
+  # registrations' object files ($<TARGET_OBJECTS:...>) are compiled into the module below.
+  if(ilibs)
+    foreach(l ${ilibs})
+      if(TARGET ${l} AND l MATCHES "^lwrl_")
+        list(APPEND libs ${l})
+      endif()
+    endforeach()
+  endif()
+  list(FILTER libs EXCLUDE REGEX "^\\$<")
   set(uses_torch OFF)
   foreach(l ${libs})
     if(l IN_LIST TORCH_LIBRARIES)
@@ -92,6 +103,14 @@ set(LWRL_PY_DIR ${CMAKE_CURRENT_BINARY_DIR}/lwrl)
 pybind11_add_module(_lwrl MODULE NO_EXTRAS
   src/module.cpp src/vec_env.cpp src/make.cpp src/controllers.cpp src/policy.cpp
   src/scenario.cpp)
+# The env registrations (LWRL_REGISTER_ENV) as object files of the module itself: inside the
+# static lwrl_pic nothing would reference them and the linker would drop them.
+get_property(lwrl_env_registrations GLOBAL PROPERTY LWRL_ENV_REGISTRATIONS)
+target_sources(_lwrl PRIVATE ${lwrl_env_registrations})
+set_source_files_properties(${lwrl_env_registrations} TARGET_DIRECTORY _lwrl
+                            PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
+# As for the C++ build's registrations: "beats:NAME" falls back to the source tree's BeATS folder.
+target_compile_definitions(_lwrl PRIVATE LWRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(_lwrl PRIVATE lwrl_pic)
 target_precompile_headers(_lwrl REUSE_FROM lwrl_pic)
 set_target_properties(_lwrl PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${LWRL_PY_DIR}

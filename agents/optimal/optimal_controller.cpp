@@ -28,16 +28,14 @@ MeteringProblem metering_problem(const Freeway& env) {
   p.metered = env.metered_ramps();
   p.r_min_vph.assign(env.spec().action.low.begin(), env.spec().action.low.end());
   p.r_max_vph.assign(env.spec().action.high.begin(), env.spec().action.high.end());
-  // The warm-up as Freeway::reset runs it (its length and initial state as the env chose
-  // them from the scenario), on the noise-free day.
-  Ctm ctm(p.scenario);
-  if (env.starts_from_initial_vehicles()) {
-    const std::vector<double> no_queues(p.scenario.on_ramps.size(), 0.0);
-    ctm.set_state(p.scenario.initial_vehicles, no_queues);
-  }
-  const double warmup_s = env.warmup_s();
-  const int steps = static_cast<int>(std::lround(warmup_s / ctm.dt()));
-  for (int k = 0; k < steps; ++k) ctm.step(c.start_s - warmup_s + k * ctm.dt(), {});
+  // The state after the warm-up is the one Freeway::reset reaches on the noise-free day: a
+  // noise-free copy of the env is reset, so the planner cannot drift from the env's warm-up.
+  FreewayConfig mean_day = c;
+  mean_day.demand_noise = 0;
+  Freeway day(mean_day, p.scenario);
+  std::vector<float> obs(day.spec().obs_size());
+  day.reset(0, obs);
+  const Ctm& ctm = day.ctm();
   p.vehicles.assign(ctm.vehicles().begin(), ctm.vehicles().end());
   p.queues.assign(ctm.queues().begin(), ctm.queues().end());
   p.upstream_queue = ctm.upstream_queue();

@@ -15,7 +15,7 @@ const std::vector<std::string> kNpoKeys = {"step_size",       "cg_iters",       
 const std::vector<std::string> kVpgKeys = {"learning_rate"};
 const std::vector<std::string> kPpoClipKeys = {"learning_rate", "epochs",     "minibatches",
                                                "clip_range",    "max_grad_norm", "target_kl",
-                                               "normalize_minibatch_advantages"};
+                                               "normalize_minibatch_advantages", "ratio"};
 const std::vector<std::string> kPpoPenaltyKeys = {"step_size",   "initial_penalty", "min_penalty",
                                                   "max_penalty", "lbfgs_iters",     "max_penalty_itr"};
 const std::vector<std::string> kCommonKeys = {"name", "discount", "gae_lambda",
@@ -89,6 +89,7 @@ AlgoConfig AlgoConfig::read(const Config& c) {
     a.target_kl = c.get("target_kl", a.target_kl, non_negative());
     a.normalize_minibatch_advantages =
         c.get("normalize_minibatch_advantages", a.normalize_minibatch_advantages);
+    a.per_action_ratio = c.choice("ratio", "joint", {"joint", "per_action"}) == "per_action";
   } else {  // ppo_penalty
     a.step_size = c.get("step_size", a.step_size, positive());
     a.initial_penalty = c.get("initial_penalty", a.initial_penalty, positive());

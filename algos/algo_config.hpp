@@ -30,6 +30,9 @@ struct AlgoConfig {
   int epochs = 10;
   int minibatches = 32;
   double clip_range = 0.2;
+  // ratio: per_action clips the ratio of each action element (each ramp, an agent) on its own
+  // and averages the clipped objectives, as multi-agent PPO does; joint clips pi / pi_old.
+  bool per_action_ratio = false;
   double max_grad_norm = 0.5;
   double target_kl = 0.0;          // > 0: stop the epochs once KL > 1.5 target_kl
   bool normalize_minibatch_advantages = true;

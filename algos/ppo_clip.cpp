@@ -33,11 +33,25 @@ UpdateStats PpoClip::update(GaussianPolicy& policy, const UpdateData& data) {
   auto gen = at::detail::createCPUGenerator(data.seed);
   const auto params = policy->trainable_parameters();
   // The loss over the whole batch (LossBefore / LossAfter).
+  // The log-probabilities whose ratio is clipped: of the joint action [B], or of each element
+  // [B, A] (the advantage then applies to every element).
+  const bool per_action = cfg_.per_action_ratio;
+  const auto ratio_log_probs = [&](const GaussianDist& d, const torch::Tensor& a) {
+    return per_action ? GaussianPolicyImpl::log_prob_elements(d, a)
+                      : GaussianPolicyImpl::log_prob(d, a);
+  };
+  const auto objective = [&](const torch::Tensor& logp, const torch::Tensor& old_logp,
+                             const torch::Tensor& adv) {
+    if (!per_action) return ppo_clip_objective(logp, old_logp, adv, cfg_.clip_range);
+    return ppo_clip_objective(logp, old_logp, adv.unsqueeze(1), cfg_.clip_range).mean(-1);
+  };
+  const torch::Tensor old_ratio_log_probs =
+      per_action ? GaussianPolicyImpl::log_prob_elements(data.old_dist, data.actions)
+                 : data.old_log_probs;
   const auto batch_loss = [&](const GaussianDist& d) {
     torch::NoGradGuard g;
-    const torch::Tensor obj = ppo_clip_objective(GaussianPolicyImpl::log_prob(d, data.actions),
-                                                 data.old_log_probs, data.advantages,
-                                                 cfg_.clip_range);
+    const torch::Tensor obj =
+        objective(ratio_log_probs(d, data.actions), old_ratio_log_probs, data.advantages);
     return s.total((-s.mean(obj)).item<double>()) + policy->regularizer().item<double>();
   };
   const double loss_before = batch_loss(policy->dist(data.obs));
@@ -54,9 +68,9 @@ UpdateStats PpoClip::update(GaussianPolicy& policy, const UpdateData& data) {
       torch::Tensor logp, old_logp;
       if (idx.numel() > 0) {  // a rank may hold none of a minibatch's rows
         const GaussianDist d = policy->dist(data.obs.index_select(0, idx));
-        logp = GaussianPolicyImpl::log_prob(d, data.actions.index_select(0, idx));
-        old_logp = data.old_log_probs.index_select(0, idx);
-        loss = -s.mean(ppo_clip_objective(logp, old_logp, adv, cfg_.clip_range), mb) + loss;
+        logp = ratio_log_probs(d, data.actions.index_select(0, idx));
+        old_logp = old_ratio_log_probs.index_select(0, idx);
+        loss = -s.mean(objective(logp, old_logp, adv), mb) + loss;
         if (cfg_.entropy_coef > 0)
           loss = loss - cfg_.entropy_coef * s.mean(GaussianPolicyImpl::entropy(d), mb);
       }
@@ -68,8 +82,10 @@ UpdateStats PpoClip::update(GaussianPolicy& policy, const UpdateData& data) {
       last_loss = loss.item<double>();
       if (idx.numel() > 0) {
         torch::NoGradGuard g;
-        clip_fraction += s.mean(((torch::exp(logp - old_logp) - 1.0).abs() > cfg_.clip_range)
-                                    .to(torch::kFloat32), mb).item<double>();
+        torch::Tensor clipped =
+            ((torch::exp(logp - old_logp) - 1.0).abs() > cfg_.clip_range).to(torch::kFloat32);
+        if (per_action) clipped = clipped.mean(-1);  // the fraction of clipped elements
+        clip_fraction += s.mean(clipped, mb).item<double>();
       }
       ++minibatch_count;
     }

@@ -3,7 +3,10 @@
 //   L = -mean(min(r A, clip(r, 1-eps, 1+eps) A)) + regulariser,  r = pi / pi_old,
 // minimised by Adam over `epochs` passes of `minibatches` shuffled minibatches, with
 // per-minibatch advantage normalisation, gradient-norm clipping and optional KL early stop.
-// The shuffles are drawn from UpdateData::seed.
+// The shuffles are drawn from UpdateData::seed. With algo.ratio: per_action each action element
+// j (a ramp, one agent of the paper's multi-agent view) has its own ratio r_j and the objective
+// is mean_j min(r_j A, clip(r_j) A), as in multi-agent PPO (MAPPO, Yu et al. 2022): one clip on
+// the joint ratio of A elements lets each element's mean move only ~1/sqrt(A) as far.
 // Distributed: every rank draws the same permutation of the global batch; a minibatch is a set
 // of global rows, each rank takes the ones it holds and the gradients are summed over ranks.
 #include "algos/algorithm.hpp"

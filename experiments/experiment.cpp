@@ -1,6 +1,9 @@
 #include "experiments/experiment.hpp"
 
+#include <algorithm>
+#include <cstdlib>
 #include <filesystem>
+#include <thread>
 
 #include "agents/controllers/controllers.hpp"
 #include "envs/registry.hpp"
@@ -14,6 +17,20 @@ TrainConfig TrainConfig::read(const Config& c) {
   t.num_envs = c.get("num_envs", t.num_envs, at_least(1));
   t.env_threads = c.get("env_threads", t.env_threads, at_least(1));
   t.torch_threads = c.get("torch_threads", t.torch_threads, at_least(1));
+  const std::string ranks = c.get<std::string>("ranks", std::to_string(t.ranks));
+  if (ranks == "auto") {
+    const int cores = std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+    t.ranks = 1;
+    for (int r = std::min(cores, t.num_envs); r > 1; --r)
+      if (t.num_envs % r == 0) { t.ranks = r; break; }
+  } else {
+    char* end = nullptr;
+    const long r = std::strtol(ranks.c_str(), &end, 10);
+    if (ranks.empty() || *end != '\0' || r < 1 || r > 4096)
+      c.fail("ranks", "expected \"auto\" or a positive integer (threads of one process), got \"" +
+                          ranks + "\"");
+    t.ranks = static_cast<int>(r);
+  }
   t.checkpoint_every = c.get("checkpoint_every", t.checkpoint_every, at_least(1));
   t.eval_every = c.get("eval_every", t.eval_every, at_least(0));
   t.log_timings = c.get("log_timings", t.log_timings);

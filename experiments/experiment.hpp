@@ -21,6 +21,10 @@ struct TrainConfig {
   int num_envs = 4;         // envs stepped together (VecEnv)
   int env_threads = 2;      // threads stepping them
   int torch_threads = 1;    // intra-op threads of LibTorch (1: parallelise over envs instead)
+  // Ranks of one process (threads, each with its share of the envs and of the update) when
+  // not started by an MPI launcher; "auto" in the file: the cores, lowered to a divisor of
+  // num_envs. Under MPI the launcher's ranks are used instead.
+  int ranks = 1;
   int checkpoint_every = 1; // iterations between checkpoints
   int eval_every = 5;       // iterations between deterministic evaluation episodes (0: never)
   bool log_timings = true;  // false: wall-clock columns left empty, progress.csv byte-identical

@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <mutex>
 #include <sstream>
 
 #include "algos/advantages.hpp"
@@ -10,6 +11,7 @@
 #include "core/rng.hpp"
 #include "core/episode.hpp"
 #include "core/torch/tensor_view.hpp"
+#include "core/torch/threads.hpp"
 #include "experiments/policy_controller.hpp"
 
 namespace lwrl {
@@ -45,21 +47,27 @@ const std::vector<std::string>& Trainer::progress_columns() {
 Trainer::Trainer(const Experiment& exp, RunDir run, bool resume, dist::Communicator& comm)
     : exp_(exp), run_(std::move(run)), comm_(&comm),
       gen_(at::detail::createCPUGenerator(exp.seed)) {
-  torch::set_num_threads(exp.train.torch_threads);
-  torch::manual_seed(exp.seed);
+  set_torch_threads(exp.train.torch_threads);  // this thread's (each rank thread sets its own)
   const int ranks = comm.size();
   if (exp.train.num_envs % ranks != 0)
     throw InputError(exp.file + ": train.num_envs: expected a multiple of the " +
-                     std::to_string(ranks) + " MPI ranks (each steps an equal share), got " +
+                     std::to_string(ranks) + " ranks (each steps an equal share), got " +
                      std::to_string(exp.train.num_envs));
   const int n_local = exp.train.num_envs / ranks;
   first_slot_ = comm.rank() * n_local;
   venv_ = std::make_unique<VecEnv>(exp.env_factory, n_local, exp.train.env_threads, first_slot_,
                                    exp.train.num_envs);
   const EnvSpec& spec = venv_->spec();
-  policy_ = GaussianPolicy(exp.policy, spec);
-  baseline_ = make_baseline(exp.baseline, spec);
-  algo_ = make_algorithm(exp.algo, policy_);
+  {
+    // The initial weights come from LibTorch's default generator, which rank threads of one
+    // process share: one rank at a time seeds it and draws its networks.
+    static std::mutex default_generator;
+    std::lock_guard<std::mutex> lock(default_generator);
+    torch::manual_seed(exp.seed);
+    policy_ = GaussianPolicy(exp.policy, spec);
+    baseline_ = make_baseline(exp.baseline, spec);
+    algo_ = make_algorithm(exp.algo, policy_);
+  }
   sampler_ = std::make_unique<Sampler>(*venv_, exp.steps_per_env(spec.horizon), first_slot_,
                                        exp.train.num_envs);
   const bool root = comm.is_root();
@@ -132,7 +140,7 @@ ProgressRow Trainer::iterate() {
   check_finite(adv.advantages, "an advantage");
   data.advantages = adv.advantages;
   const double entropy = data.shard.total(
-      data.shard.mean(GaussianPolicyImpl::entropy(data.old_dist)).item<double>());
+      data.shard.mean(policy_->action_entropy(data.old_dist, data.actions)).item<double>());
   // A non-finite update stops the run before anything is written: the checkpoint on disk is
   // the last good one.
   UpdateStats stats = algo_->update(policy_, data);

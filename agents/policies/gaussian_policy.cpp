@@ -118,6 +118,29 @@ torch::Tensor GaussianPolicyImpl::normalize(const torch::Tensor& obs) const {
   return torch::clamp((x - obs_mean) / obs_std, -kObsClip, kObsClip);
 }
 
+RampOutput GaussianPolicyImpl::conv_forward(const torch::Tensor& x) {
+  const int64_t batch = x.size(0);
+  const auto& shape = spec_.observation.shape;
+  if (batch > kConvChunkRows) {
+    // Row blocks keep every activation small: one [3600 x 16 x 167] activation is 38 MB, and
+    // allocations that large are fresh pages each time (page faults, zeroing), which made a
+    // full-batch pass 10x slower per row than a minibatch. The rows are independent, so the
+    // blocks give the same values; autograd flows through the concatenation.
+    std::vector<torch::Tensor> means, log_stds;
+    for (int64_t at = 0; at < batch; at += kConvChunkRows) {
+      RampOutput part = conv_forward(x.narrow(0, at, std::min(kConvChunkRows, batch - at)));
+      means.push_back(part.mean);
+      if (part.log_std.defined()) log_stds.push_back(part.log_std);
+    }
+    RampOutput out;
+    out.mean = torch::cat(means);
+    if (!log_stds.empty()) out.log_std = torch::cat(log_stds);
+    return out;
+  }
+  // [B, cells, features] -> [B, features, cells]: the encoder convolves over the cells.
+  return heads->forward(encoder->forward(x.view({batch, shape[0], shape[1]}).transpose(1, 2)));
+}
+
 GaussianDist GaussianPolicyImpl::dist(const torch::Tensor& obs) {
   const torch::Tensor x = normalize(obs);
   const int64_t batch = x.size(0);
@@ -126,10 +149,7 @@ GaussianDist GaussianPolicyImpl::dist(const torch::Tensor& obs) {
   if (mlp) {
     d.mean = mlp->forward(x);
   } else {
-    const auto& shape = spec_.observation.shape;
-    // [B, cells, features] -> [B, features, cells]: the encoder convolves over the cells.
-    const torch::Tensor feats = encoder->forward(x.view({batch, shape[0], shape[1]}).transpose(1, 2));
-    RampOutput out = heads->forward(feats);
+    RampOutput out = conv_forward(x);
     d.mean = out.mean;
     raw_log_std = out.log_std;
   }
@@ -154,8 +174,12 @@ torch::Tensor GaussianPolicyImpl::sample_rows(const GaussianDist& d, at::Generat
 
 // log N(a; mu, sigma) = -1/2 sum_i [((a_i - mu_i)/sigma_i)^2 + 2 log sigma_i + log 2 pi]
 torch::Tensor GaussianPolicyImpl::log_prob(const GaussianDist& d, const torch::Tensor& a) {
+  return log_prob_elements(d, a).sum(-1);
+}
+
+torch::Tensor GaussianPolicyImpl::log_prob_elements(const GaussianDist& d, const torch::Tensor& a) {
   const torch::Tensor z = (a - d.mean) * torch::exp(-d.log_std);
-  return -0.5 * (z.pow(2) + 2.0 * d.log_std + kLog2Pi).sum(-1);
+  return -0.5 * (z.pow(2) + 2.0 * d.log_std + kLog2Pi);
 }
 
 // H = sum_i [log sigma_i + 1/2 log(2 pi e)]
@@ -171,13 +195,21 @@ torch::Tensor GaussianPolicyImpl::kl(const GaussianDist& p, const GaussianDist& 
       .sum(-1);
 }
 
+// Squashed Gaussian a = tanh(u): H(a) = H(u) + E[sum_i log(1 - tanh(u_i)^2)] (change of
+// variables), estimated with the draws u of the batch. The PPO ratio and the KL need no
+// correction: the Jacobian cancels in pi_new(a)/pi_old(a), and KL is invariant under tanh.
+torch::Tensor GaussianPolicyImpl::action_entropy(const GaussianDist& d, const torch::Tensor& u) const {
+  if (cfg_.squash != "tanh") return entropy(d);
+  return entropy(d) + torch::log1p(-torch::tanh(u).pow(2) + 1e-12).sum(-1);
+}
+
 torch::Tensor GaussianPolicyImpl::mean_action(const torch::Tensor& obs) {
   torch::NoGradGuard ng;
   return dist(obs).mean;
 }
 
 torch::Tensor GaussianPolicyImpl::to_env_action(const torch::Tensor& a) const {
-  const torch::Tensor env = a * act_scale + act_offset;
+  const torch::Tensor env = (cfg_.squash == "tanh" ? torch::tanh(a) : a) * act_scale + act_offset;
   return torch::max(torch::min(env, act_high), act_low);
 }
 

@@ -24,6 +24,8 @@ struct GaussianDist {
 // Observations are normalised as (x - mean) / std, clipped to +-kObsClip.
 constexpr double kObsClip = 10.0;
 constexpr double kObsEps = 1e-8;
+// The conv policy runs batches of more rows in blocks of this many (throughput, not values).
+constexpr int64_t kConvChunkRows = 256;
 
 class GaussianPolicyImpl : public torch::nn::Module {
  public:
@@ -41,10 +43,15 @@ class GaussianPolicyImpl : public torch::nn::Module {
   torch::Tensor sample_rows(const GaussianDist& d, at::Generator& gen, int64_t first,
                             int64_t total);
   static torch::Tensor log_prob(const GaussianDist& d, const torch::Tensor& a);    // [B]
+  static torch::Tensor log_prob_elements(const GaussianDist& d, const torch::Tensor& a);  // [B, A]
   static torch::Tensor entropy(const GaussianDist& d);                             // [B]
+  // The entropy of the applied (policy-space) action, per row: entropy(d) for clip; for tanh
+  // the change-of-variables estimate at the draws u [B, A] of d.
+  torch::Tensor action_entropy(const GaussianDist& d, const torch::Tensor& u) const;
   static torch::Tensor kl(const GaussianDist& old_d, const GaussianDist& new_d);   // [B]
   torch::Tensor mean_action(const torch::Tensor& obs);         // [B, A], policy space, no grad
-  torch::Tensor to_env_action(const torch::Tensor& a) const;   // policy space -> env units, clipped
+  // Gaussian draw (policy space) -> env units: clip or tanh (policy.squash), then the box.
+  torch::Tensor to_env_action(const torch::Tensor& a) const;
   torch::Tensor regularizer();  // scalar: the MWR penalty (mwr heads) or 0
   void update_normalizer(const torch::Tensor& obs);  // adds a batch [B, obs_shape...]
   // Normalised observations as dist() sees them, [B, obs_size] (e.g. for baselines).
@@ -67,6 +74,7 @@ class GaussianPolicyImpl : public torch::nn::Module {
   torch::Tensor act_scale, act_offset, act_low, act_high;  // [A] buffers
 
  private:
+  RampOutput conv_forward(const torch::Tensor& x);  // normalised [B, obs_size] -> ramp outputs
   void refresh_obs_buffers();
   PolicyConfig cfg_;
   EnvSpec spec_;

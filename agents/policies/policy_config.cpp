@@ -28,6 +28,7 @@ PolicyConfig PolicyConfig::read(const Config& s) {
   c.normalize_obs = s.get<bool>("normalize_obs", c.normalize_obs);
   c.last_layer_scale = s.get<double>("last_layer_scale", c.last_layer_scale, positive());
   c.init_mean = s.get<double>("init_mean", c.init_mean);
+  c.squash = s.choice("squash", c.squash, {"clip", "tanh"});
   return c;
 }
 

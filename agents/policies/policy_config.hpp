@@ -24,6 +24,11 @@ struct PolicyConfig {
   // Initial policy-space mean (the output bias): 0 is the middle of the action box, 1 its top
   // (for ramp metering: start from the maximum rate, i.e. from no metering).
   double init_mean = 0.0;  // initial output-layer weights x this: means start near 0
+  // How a Gaussian draw u becomes an action in the box: "clip" applies clip(u) (the paper's
+  // Gaussian policy), "tanh" applies tanh(u), a squashed Gaussian (SAC's bounded actions):
+  // every draw moves the applied action and the deterministic action tanh(mu) is the median
+  // of the applied one. With tanh, init_mean is the mean of u (applied: tanh(init_mean)).
+  std::string squash = "clip";
   static PolicyConfig read(const Config& section);  // defaults for every key
 };
 

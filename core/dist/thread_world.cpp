@@ -95,7 +95,8 @@ class RankCommunicator final : public Communicator {
 
 class World {
  public:
-  explicit World(int ranks) : parts_(static_cast<std::size_t>(ranks)) {
+  World(int ranks, bool concurrent)
+      : parts_(static_cast<std::size_t>(ranks)), concurrent_(concurrent) {
     for (int r = 0; r < ranks; ++r) comms_.push_back(std::make_unique<RankCommunicator>(*this, r));
   }
   int size() const { return static_cast<int>(comms_.size()); }
@@ -116,18 +117,21 @@ class World {
     if (finished_ > 0)
       fail_locked("rank " + std::to_string(r) + " entered " + op_name(op) + " after rank " +
                   std::to_string(first_finished_) + " returned");
+    const std::string first = "rank " + std::to_string(first_);
     if (arrived_ == 0) {
       op_ = op;
+      first_ = r;
     } else if (op != op_) {
-      fail_locked("rank " + std::to_string(r) + " entered " + op_name(op) + " while rank 0 is in " +
-                  op_name(op_));
-    } else if (sized(op) && part.n != parts_[0].n) {
+      fail_locked("rank " + std::to_string(r) + " entered " + op_name(op) + " while " + first +
+                  " is in " + op_name(op_));
+    } else if (sized(op) && part.n != parts_[first_].n) {
       fail_locked("rank " + std::to_string(r) + " passed " + std::to_string(part.n) +
-                  " elements to " + op_name(op) + ", rank 0 passed " + std::to_string(parts_[0].n));
-    } else if (rooted(op) && part.root != parts_[0].root) {
+                  " elements to " + op_name(op) + ", " + first + " passed " +
+                  std::to_string(parts_[first_].n));
+    } else if (rooted(op) && part.root != parts_[first_].root) {
       fail_locked("rank " + std::to_string(r) + " broadcasts from rank " +
-                  std::to_string(part.root) + ", rank 0 from rank " +
-                  std::to_string(parts_[0].root));
+                  std::to_string(part.root) + ", " + first + " from rank " +
+                  std::to_string(parts_[first_].root));
     }
     if (rooted(op) && (part.root < 0 || part.root >= size()))
       fail_locked(std::string(op_name(op)) + " from rank " + std::to_string(part.root) + " of " +
@@ -147,7 +151,9 @@ class World {
       turn_ = r + 1;
     }
     cv_.notify_all();
-    cv_.wait(lock, [&] { return failed_ || (generation_ != generation && turn_ == r); });
+    cv_.wait(lock, [&] {
+      return failed_ || (generation_ != generation && (concurrent_ || turn_ == r));
+    });
     if (failed_) throw RankFailed{};
   }
 
@@ -160,7 +166,7 @@ class World {
   void rank_thread(int r, const std::function<void(Communicator&)>& rank_main) {
     {
       std::unique_lock<std::mutex> lock(m_);
-      cv_.wait(lock, [&] { return failed_ || turn_ == r; });
+      cv_.wait(lock, [&] { return failed_ || concurrent_ || turn_ == r; });
       if (failed_) return;
     }
     try {
@@ -178,7 +184,8 @@ class World {
     if (finished_++ == 0) first_finished_ = r;
     if (arrived_ > 0 && !failed_)
       fail_now(std::make_exception_ptr(std::runtime_error(
-          "rank " + std::to_string(r) + " returned while rank 0 waits in " + op_name(op_))));
+          "rank " + std::to_string(r) + " returned while rank " + std::to_string(first_) +
+          " waits in " + op_name(op_))));
     turn_ = r + 1;
     cv_.notify_all();
   }
@@ -243,8 +250,10 @@ class World {
   std::vector<Part> parts_;
   std::mutex m_;
   std::condition_variable cv_;
-  int turn_ = 0;     // the rank that may run
-  int arrived_ = 0;  // ranks in the current collective (0 .. arrived_-1)
+  bool concurrent_;  // ranks run side by side (no turns)
+  int turn_ = 0;     // the rank that may run (turn-taking schedule)
+  int arrived_ = 0;  // ranks in the current collective
+  int first_ = 0;    // the rank that entered it first
   Op op_ = Op::barrier;
   uint64_t generation_ = 0;  // collectives completed
   int finished_ = 0, first_finished_ = -1;
@@ -257,9 +266,10 @@ void RankCommunicator::enter(Op op, Part part) { world_->collective(rank_, op, p
 
 }  // namespace
 
-void ThreadWorld::run(int ranks, const std::function<void(Communicator&)>& rank_main) {
+void ThreadWorld::run(int ranks, const std::function<void(Communicator&)>& rank_main,
+                      Schedule schedule) {
   if (ranks < 1) throw std::invalid_argument("ThreadWorld: expected at least 1 rank");
-  World w(ranks);
+  World w(ranks, schedule == Schedule::concurrent);
   w.run(rank_main);
 }
 

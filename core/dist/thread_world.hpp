@@ -10,6 +10,13 @@
 // process but threads share (LibTorch's default generator and thread count, the log) is used
 // in one fixed order, and a run is as deterministic as R processes.
 //
+// Schedule::concurrent lets the ranks run side by side between collectives instead, for
+// training on several cores in one process (`lwrl train` without mpirun). The collectives
+// are the same, so the numbers equal those of the turn-taking schedule and of R MPI
+// processes, provided the ranks touch no shared state outside collectives; the trainer
+// builds its networks under one lock (LibTorch's default generator) and each rank thread sets
+// its own LibTorch thread count.
+//
 // Failures end the whole world, as MPI_Abort ends a job: a rank that throws (or calls abort())
 // makes every other rank leave its collective, and run() rethrows the first exception. Ranks
 // that call different collectives, pass buffers of different lengths, or return while others
@@ -22,9 +29,11 @@ namespace lwrl::dist {
 
 class ThreadWorld {
  public:
+  enum class Schedule { turns, concurrent };
   // Runs rank_main(comm) on `ranks` threads (comm.rank() = 0 .. ranks-1) and returns when
   // every rank has finished; rethrows the first failure.
-  static void run(int ranks, const std::function<void(Communicator&)>& rank_main);
+  static void run(int ranks, const std::function<void(Communicator&)>& rank_main,
+                  Schedule schedule = Schedule::turns);
 };
 
 }  // namespace lwrl::dist

@@ -31,11 +31,13 @@ algo:
   epochs: 10
   minibatches: 32
   clip_range: 0.2
+  ratio: per_action    # one clipped ratio per ramp (multi-agent PPO): no plateau, see docs/algorithms.md
 train:
-  iterations: 200
+  iterations: 100
   batch_size: 3600      # 8 episodes of 450 decisions
   num_envs: 8
-  env_threads: 2
+  env_threads: 1         # per rank
+  ranks: auto           # one rank thread per core (in one process; under mpirun its ranks)
 eval:
   episodes: 5
   controllers: [norm, alinea]

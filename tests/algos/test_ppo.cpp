@@ -211,3 +211,51 @@ TEST(PpoClipUpdate, MinibatchShufflesComeFromTheSeed) {
   EXPECT_TRUE(torch::equal(params_after(cfg, d1), params_after(cfg, d1)));
   EXPECT_FALSE(torch::equal(params_after(cfg, d1), params_after(cfg, d2)));
 }
+
+// algo.ratio: per_action. The policy that acted is shifted from the current one so that some
+// element ratios are outside the clip range; one Adam step (one epoch, one minibatch) must be
+// the step on mean_j min(r_j A, clip(r_j) A) computed here element by element, and differ from
+// the step of the joint ratio.
+TEST(PpoClipUpdate, PerActionRatioClipsEachElementOnItsOwn) {
+  torch::set_num_threads(1);
+  const EnvSpec spec = tiny_spec(2, 3);
+  auto step_of = [&](bool per_action, bool by_hand) {
+    AlgoConfig cfg = ppo_clip_config();
+    cfg.epochs = 1;
+    cfg.minibatches = 1;
+    cfg.per_action_ratio = per_action;
+    cfg.max_grad_norm = 0;
+    GaussianPolicy policy = tiny_policy(spec);
+    UpdateData d = tiny_batch(policy);
+    {
+      torch::NoGradGuard g;
+      d.old_dist.mean = d.old_dist.mean + torch::tensor({0.4f, 0.f, -0.3f});
+      d.old_log_probs = GaussianPolicyImpl::log_prob(d.old_dist, d.actions);
+    }
+    const auto params = policy->trainable_parameters();
+    const torch::Tensor theta0 = get_flat_params(params);
+    if (!by_hand) {
+      PpoClip ppo(cfg, policy);
+      ppo.update(policy, d);
+      return (get_flat_params(params) - theta0).clone();
+    }
+    const torch::Tensor adv = ((d.advantages - d.advantages.mean()) /
+                               (d.advantages.std() + 1e-8)).unsqueeze(1);
+    const GaussianDist now = policy->dist(d.obs);
+    const double pi = std::acos(-1.0);
+    auto log_n = [&](const torch::Tensor& a, const torch::Tensor& mu, const torch::Tensor& ls) {
+      return -0.5 * ((a - mu) / torch::exp(ls)).pow(2) - ls - 0.5 * std::log(2 * pi);
+    };
+    const torch::Tensor r =
+        torch::exp(log_n(d.actions, now.mean, now.log_std) -
+                   log_n(d.actions, d.old_dist.mean, d.old_dist.log_std));  // [B, 3]
+    EXPECT_GT(((r - 1).abs() > 0.2).to(torch::kFloat32).mean().item<double>(), 0.05);
+    const torch::Tensor obj = torch::min(r * adv, torch::clamp(r, 0.8, 1.2) * adv).mean(1);
+    const torch::Tensor g = flat_grad(-obj.mean(), params);
+    return (-cfg.learning_rate * g / (g.abs() + 1e-5)).detach();
+  };
+  const torch::Tensor expected = step_of(true, true);
+  const torch::Tensor per_action = step_of(true, false);
+  EXPECT_LT((per_action - expected).abs().max().item<double>(), 2e-5);
+  EXPECT_GT((step_of(false, false) - per_action).abs().max().item<double>(), 1e-4);
+}

@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <chrono>
+#include <thread>
 #include <cstring>
 #include <stdexcept>
 #include <string>
@@ -23,9 +25,10 @@ namespace {
 double rank_sum(int n) { return n * (n - 1) / 2.0; }  // 0 + 1 + ... + (n - 1)
 
 // The message of what ThreadWorld::run rethrows, or "(no error)".
-std::string failure_of(int ranks, const std::function<void(Communicator&)>& f) {
+std::string failure_of(int ranks, const std::function<void(Communicator&)>& f,
+                       ThreadWorld::Schedule schedule = ThreadWorld::Schedule::turns) {
   try {
-    ThreadWorld::run(ranks, f);
+    ThreadWorld::run(ranks, f, schedule);
   } catch (const std::exception& e) {
     return e.what();
   }
@@ -136,6 +139,32 @@ TEST(ThreadWorld, RanksTakeTurnsBetweenCollectives) {
     }
   });
   EXPECT_EQ(order, (std::vector<int>{0, 1, 2, 0, 1, 2}));
+}
+
+TEST(ThreadWorld, ConcurrentRanksRunSideBySideAndSumInRankOrder) {
+  // Each rank waits, outside any collective, until every rank has started: with turns this
+  // would never end; side by side it does (the wait gives up after 10 s so a failure cannot hang).
+  std::atomic<int> started{0};
+  const float values[] = {1.f, 1e8f, -1e8f, 1.f};
+  ThreadWorld::run(
+      4,
+      [&](Communicator& w) {
+        ++started;
+        const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+        while (started.load() < 4 && std::chrono::steady_clock::now() < until)
+          std::this_thread::yield();
+        EXPECT_EQ(started.load(), 4) << "rank " << w.rank() << " ran alone";
+        float x = values[w.rank()];
+        w.allreduce_sum(span<float>(&x, 1));
+        EXPECT_EQ(x, 1.f);  // ((1 + 1e8) - 1e8) + 1, the rank order
+        EXPECT_EQ(w.allgather(w.rank()), (std::vector<double>{0, 1, 2, 3}));
+      },
+      ThreadWorld::Schedule::concurrent);
+  EXPECT_EQ(failure_of(2, [](Communicator& w) {
+              if (w.rank() == 1) throw std::runtime_error("rank 1 broke");
+              w.barrier();
+            }, ThreadWorld::Schedule::concurrent),
+            "rank 1 broke");
 }
 
 TEST(ThreadWorld, AnExceptionOnOneRankEndsEveryRank) {

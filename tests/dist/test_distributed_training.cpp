@@ -145,3 +145,35 @@ TEST(DistributedTraining, NumEnvsMustSplitEvenlyOverTheRanks) {
 }
 
 }  // namespace
+
+// `lwrl train` with train.ranks > 1 runs the ranks side by side in one process
+// (ThreadWorld::Schedule::concurrent). The collectives are the same, so the run must give the
+// bits of the turn-taking schedule (which is as deterministic as R processes), initial
+// networks included: the trainer draws them under one lock from LibTorch's shared generator.
+TEST(DistributedTraining, RanksSideBySideGiveTheNumbersOfRanksTakingTurns) {
+  const Experiment exp = Experiment::load(
+      std::string(LWRL_SOURCE_DIR) + "/experiments/pendulum/ppo_clip.yaml",
+      {"train.iterations=3", "train.num_envs=4", "train.env_threads=1", "train.eval_every=0",
+       "train.log_timings=false", "train.batch_size=800", "policy.normalize_obs=true",
+       "baseline.minibatch_size=64"});
+  auto train_on = [&](dist::ThreadWorld::Schedule schedule, const std::string& tag) {
+    Trace root;
+    dist::ThreadWorld::run(
+        2,
+        [&](dist::Communicator& world) {
+          lwrl::testing::ScratchDir mine("dist_schedule_" + tag + std::to_string(world.rank()));
+          Trace t = train(exp, mine.file("run"), world);
+          if (world.is_root()) root = t;
+        },
+        schedule);
+    return root;
+  };
+  const Trace turns = train_on(dist::ThreadWorld::Schedule::turns, "turns");
+  const Trace side = train_on(dist::ThreadWorld::Schedule::concurrent, "side");
+  ASSERT_TRUE(turns.final.defined() && side.final.defined());
+  EXPECT_TRUE(torch::equal(turns.initial, side.initial));
+  EXPECT_TRUE(torch::equal(turns.final, side.final));
+  ASSERT_EQ(turns.rows.size(), side.rows.size());
+  for (std::size_t i = 0; i < turns.rows.size(); ++i)
+    EXPECT_EQ(turns.rows[i].at("AverageReturn"), side.rows[i].at("AverageReturn"));
+}

@@ -24,16 +24,35 @@ GaussianPolicy conv_policy() {
 }
 }  // namespace
 
+// Multiply-adds x 2 per sample of the three convolutions (167 cells; 3->16->16->8, kernel 5):
+// forward, and backward (weight gradients of every layer, input gradients of layers 2 and 3;
+// the observation needs none). The heads and activations are a few percent more.
+constexpr double kCells = 167, kMacs1 = 3 * 16 * 5, kMacs23 = 16 * 16 * 5 + 16 * 8 * 5;
+constexpr double kForwardFlops = 2 * kCells * (kMacs1 + kMacs23);
+constexpr double kBackwardFlops = kForwardFlops + 2 * kCells * kMacs23;
+void report_flops(benchmark::State& st, double flops_per_sample) {
+  st.counters["GFLOPs"] = benchmark::Counter(flops_per_sample * 1e-9 * st.iterations() *
+                                                 st.range(0), benchmark::Counter::kIsRate);
+}
+
+// range(1) = 0 runs the convolutions without oneDNN (im2col + BLAS).
+void select_backend(const benchmark::State& st) {
+  at::globalContext().setUserEnabledMkldnn(st.range(1) != 0);
+}
+
 static void BM_ConvPolicyForward(benchmark::State& st) {
+  select_backend(st);
   auto p = conv_policy();
   const auto obs = torch::rand({st.range(0), 167, 3});
   torch::NoGradGuard ng;
   for (auto _ : st) benchmark::DoNotOptimize(p->dist(obs).mean.data_ptr<float>());
   st.SetItemsProcessed(st.iterations() * st.range(0));
+  report_flops(st, kForwardFlops);
 }
-BENCHMARK(BM_ConvPolicyForward)->Arg(1)->Arg(64)->Arg(1024)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ConvPolicyForward)->ArgsProduct({{1, 64, 1024, 3600}, {0, 1}})->Unit(benchmark::kMillisecond);
 
 static void BM_ConvPolicyForwardBackward(benchmark::State& st) {
+  select_backend(st);
   auto p = conv_policy();
   const auto obs = torch::rand({st.range(0), 167, 3});
   const auto act = torch::randn({st.range(0), 29});
@@ -43,8 +62,9 @@ static void BM_ConvPolicyForwardBackward(benchmark::State& st) {
     loss.backward();
   }
   st.SetItemsProcessed(st.iterations() * st.range(0));
+  report_flops(st, kForwardFlops + kBackwardFlops);
 }
-BENCHMARK(BM_ConvPolicyForwardBackward)->Arg(64)->Arg(1024)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ConvPolicyForwardBackward)->ArgsProduct({{64, 1024, 3600}, {0, 1}})->Unit(benchmark::kMillisecond);
 
 static void BM_ExportedForward(benchmark::State& st) {
   auto p = conv_policy();

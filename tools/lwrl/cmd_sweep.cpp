@@ -66,7 +66,8 @@ int sweep(const SweepArgs& a) {
   bool interrupted = false;
   for (std::size_t i = 0; i < seeds.size(); ++i) {
     if (static_cast<int>(i % world.size()) != world.rank()) continue;
-    const Experiment exp = Experiment::load(a.experiment, a.sets, static_cast<int64_t>(seeds[i]));
+    Experiment exp = Experiment::load(a.experiment, a.sets, static_cast<int64_t>(seeds[i]));
+    if (world.distributed()) exp.train.ranks = 1;  // the MPI ranks share out the seeds instead
     if (!train_run(exp, run_of(seeds[i]), a.resume, dist::local())) {
       interrupted = true;
       break;

@@ -187,3 +187,54 @@ TEST(PolicyConfig, ReadsDefaultsAndRejectsBadValues) {
   EXPECT_THROW(PolicyConfig::read(Config::from_string("channels: [8]\n")), InputError);
   EXPECT_THROW(PolicyConfig::read(Config::from_string("mwr_alpha: -1\n")), InputError);
 }
+
+// policy.squash: tanh maps a draw u to offset + scale * tanh(u), inside the box at every u.
+TEST(GaussianPolicy, TanhSquashMapsDrawsIntoTheBox) {
+  PolicyConfig c;
+  c.squash = "tanh";
+  EnvSpec s;
+  s.name = "toy";
+  s.observation = Box::unbounded({4});
+  s.action = Box::uniform({2}, 180.f, 1900.f);
+  GaussianPolicy pol(c, s);
+  const auto env = pol->to_env_action(torch::tensor({{0.f, 0.5f}, {40.f, -40.f}}));
+  EXPECT_FLOAT_EQ(env[0][0].item<float>(), 1040.f);
+  EXPECT_NEAR(env[0][1].item<float>(), 1040.f + 860.f * std::tanh(0.5f), 1e-3);
+  EXPECT_FLOAT_EQ(env[1][0].item<float>(), 1900.f);
+  EXPECT_FLOAT_EQ(env[1][1].item<float>(), 180.f);
+}
+
+// The squashed entropy estimate, averaged over many draws, against the entropy of
+// a = tanh(u), u ~ N(mu, sigma), by quadrature of -int p(a) log p(a) da with
+// p(a) = N(atanh a; mu, sigma) / (1 - a^2).
+TEST(GaussianPolicy, TanhSquashEntropyMatchesQuadrature) {
+  PolicyConfig c;
+  c.squash = "tanh";
+  EnvSpec s;
+  s.name = "toy";
+  s.observation = Box::unbounded({1});
+  s.action = Box::uniform({1}, -1.f, 1.f);
+  GaussianPolicy pol(c, s);
+  const double pi = std::acos(-1.0);
+  for (const auto [mu, sigma] : {std::pair{0.0, 1.0}, std::pair{1.5, 0.4}, std::pair{-0.7, 0.2}}) {
+    // Quadrature in u (a = tanh u): H = -E_u[log N(u) - log(1 - tanh^2 u)].
+    double h_ref = 0;
+    const int n = 200000;
+    const double lo = mu - 10 * sigma, du = 20 * sigma / n;
+    for (int i = 0; i < n; ++i) {
+      const double u = lo + (i + 0.5) * du;
+      const double z = (u - mu) / sigma;
+      const double logn = -0.5 * z * z - std::log(sigma) - 0.5 * std::log(2 * pi);
+      const double t = std::tanh(u);
+      h_ref -= std::exp(logn) * (logn - std::log(1 - t * t)) * du;
+    }
+    const int64_t draws = 1000000;
+    torch::manual_seed(3);
+    GaussianDist d{torch::full({draws, 1}, mu), torch::full({draws, 1}, std::log(sigma))};
+    const torch::Tensor u = d.mean + sigma * torch::randn({draws, 1}, torch::kFloat64);
+    const double h = pol->action_entropy(d, u).mean().item<double>();
+    EXPECT_NEAR(h, h_ref, 5e-3) << "mu " << mu << " sigma " << sigma;
+    // and below the Gaussian's: tanh contracts
+    EXPECT_LT(h, GaussianPolicyImpl::entropy(d)[0].item<double>());
+  }
+}

@@ -92,6 +92,20 @@ TEST(PolicyExport, MlpPolicyMatchesAfterReload) {
   EXPECT_LE(expect.max().item<float>(), 2.f);
 }
 
+TEST(PolicyExport, TanhSquashedPolicyMatchesAfterReload) {
+  torch::set_num_threads(1);
+  PolicyConfig c;
+  c.squash = "tanh";
+  c.init_mean = 2.0;
+  GaussianPolicy p = make_policy(c, mlp_spec(), 3);
+  const fs::path path = out_dir() / "tanh_policy.pt";
+  export_policy(p, path.string());
+  auto m = torch::jit::load(path.string());
+  const auto obs = random_obs(mlp_spec(), 64);
+  const auto expect = p->to_env_action(p->mean_action(obs));
+  expect_agree(m.forward({obs}).toTensor(), expect);
+}
+
 TEST(PolicyExport, ConvMwrPolicyMatchesAndRunsAsController) {
   torch::set_num_threads(1);
   PolicyConfig c;

@@ -188,15 +188,22 @@ TEST(PolicyConfig, ReadsDefaultsAndRejectsBadValues) {
   EXPECT_THROW(PolicyConfig::read(Config::from_string("mwr_alpha: -1\n")), InputError);
 }
 
-// policy.squash: tanh maps a draw u to offset + scale * tanh(u), inside the box at every u.
-TEST(GaussianPolicy, TanhSquashMapsDrawsIntoTheBox) {
+namespace {
+// An MLP policy with policy.squash: tanh on `obs` inputs and `act` actions in [lo, hi].
+GaussianPolicy tanh_policy(int64_t obs, int64_t act, float lo, float hi) {
   PolicyConfig c;
   c.squash = "tanh";
   EnvSpec s;
   s.name = "toy";
-  s.observation = Box::unbounded({4});
-  s.action = Box::uniform({2}, 180.f, 1900.f);
-  GaussianPolicy pol(c, s);
+  s.observation = Box::unbounded({obs});
+  s.action = Box::uniform({act}, lo, hi);
+  return GaussianPolicy(c, s);
+}
+}  // namespace
+
+// policy.squash: tanh maps a draw u to offset + scale * tanh(u), inside the box at every u.
+TEST(GaussianPolicy, TanhSquashMapsDrawsIntoTheBox) {
+  GaussianPolicy pol = tanh_policy(4, 2, 180.f, 1900.f);
   const auto env = pol->to_env_action(torch::tensor({{0.f, 0.5f}, {40.f, -40.f}}));
   EXPECT_FLOAT_EQ(env[0][0].item<float>(), 1040.f);
   EXPECT_NEAR(env[0][1].item<float>(), 1040.f + 860.f * std::tanh(0.5f), 1e-3);
@@ -208,13 +215,7 @@ TEST(GaussianPolicy, TanhSquashMapsDrawsIntoTheBox) {
 // a = tanh(u), u ~ N(mu, sigma), by quadrature of -int p(a) log p(a) da with
 // p(a) = N(atanh a; mu, sigma) / (1 - a^2).
 TEST(GaussianPolicy, TanhSquashEntropyMatchesQuadrature) {
-  PolicyConfig c;
-  c.squash = "tanh";
-  EnvSpec s;
-  s.name = "toy";
-  s.observation = Box::unbounded({1});
-  s.action = Box::uniform({1}, -1.f, 1.f);
-  GaussianPolicy pol(c, s);
+  GaussianPolicy pol = tanh_policy(1, 1, -1.f, 1.f);
   const double pi = std::acos(-1.0);
   for (const auto [mu, sigma] : {std::pair{0.0, 1.0}, std::pair{1.5, 0.4}, std::pair{-0.7, 0.2}}) {
     // Quadrature in u (a = tanh u): H = -E_u[log N(u) - log(1 - tanh^2 u)].

@@ -10,16 +10,22 @@ namespace lwrl {
 FisherVectorProduct::FisherVectorProduct(GaussianPolicy& policy, const torch::Tensor& obs,
                                          const GaussianDist& old_dist,
                                          const std::vector<torch::Tensor>& params, double damping,
-                                         const Shard& shard, int64_t count)
+                                         const Shard& shard, int64_t count,
+                                         const torch::Tensor& penalty)
     : params_(params), damping_(damping), shard_(shard) {
   const torch::Tensor kl =
       shard.mean(GaussianPolicyImpl::kl(old_dist, policy->dist(obs)), count);
   grad_kl_ = flat_grad(kl, params_, /*create_graph=*/true);
+  if (penalty.defined() && penalty.requires_grad())
+    grad_penalty_ = flat_grad(penalty, params_, /*create_graph=*/true);
 }
 
 torch::Tensor FisherVectorProduct::operator()(const torch::Tensor& v) const {
   const torch::Tensor gv = (grad_kl_ * v.detach()).sum();
-  return shard_.total(flat_grad(gv, params_, false, /*retain_graph=*/true)) + damping_ * v;
+  torch::Tensor hv = shard_.total(flat_grad(gv, params_, false, /*retain_graph=*/true)) + damping_ * v;
+  if (grad_penalty_.defined() && grad_penalty_.requires_grad())
+    hv = hv + flat_grad((grad_penalty_ * v.detach()).sum(), params_, false, /*retain_graph=*/true);
+  return hv;
 }
 
 namespace {
@@ -58,7 +64,8 @@ UpdateStats Npo::update(GaussianPolicy& policy, const UpdateData& data) {
     fvp_obs = data.obs.index_select(0, idx);
     fvp_old = {data.old_dist.mean.index_select(0, idx), data.old_dist.log_std.index_select(0, idx)};
   }
-  const FisherVectorProduct Hv(policy, fvp_obs, fvp_old, params, cfg_.cg_damping, shard, fvp_rows);
+  const FisherVectorProduct Hv(policy, fvp_obs, fvp_old, params, cfg_.cg_damping, shard, fvp_rows,
+                               policy->regularizer());
   const torch::Tensor x = conjugate_gradient(Hv, g, cfg_.cg_iters);
   const double xHx = x.dot(Hv(x)).item<double>();
   const double initial_step = std::sqrt(2.0 * delta / (xHx + 1e-8));

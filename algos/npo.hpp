@@ -13,19 +13,25 @@
 
 namespace lwrl {
 
-// H v = d/dtheta ((d/dtheta mean KL) . v) + damping v, reusing the KL gradient graph. In
-// distributed training obs are this rank's rows of `count` global ones and the products are
-// summed over the ranks.
+// H v = d/dtheta ((d/dtheta mean KL) . v) + P v + damping v, reusing the KL gradient graph.
+// P is the Hessian of `penalty` (the MWR regulariser; none when undefined): the surrogate's
+// penalty term is part of the objective, and a metric blind to its curvature lets CG take
+// steps along the head weights that the penalty then undoes (the line search backtracked 9-10
+// times per update on I-210 with MWR). With P >= 0, 1/2 s^T (F + P) s = delta still bounds the
+// quadratic model of the KL. In distributed training obs are this rank's rows of `count`
+// global ones and the products are summed over the ranks (the penalty is the same on every
+// rank and is not summed).
 class FisherVectorProduct {
  public:
   FisherVectorProduct(GaussianPolicy& policy, const torch::Tensor& obs,
                       const GaussianDist& old_dist, const std::vector<torch::Tensor>& params,
-                      double damping, const Shard& shard = {}, int64_t count = 0);
+                      double damping, const Shard& shard = {}, int64_t count = 0,
+                      const torch::Tensor& penalty = {});
   torch::Tensor operator()(const torch::Tensor& v) const;
 
  private:
   std::vector<torch::Tensor> params_;
-  torch::Tensor grad_kl_;
+  torch::Tensor grad_kl_, grad_penalty_;
   double damping_;
   Shard shard_;
 };

@@ -218,3 +218,48 @@ TEST(Npo, FvpSubsampleUsesEveryKthSample) {
   EXPECT_NEAR(sub, sub_expected, 1e-2 * sub_expected);
   EXPECT_GT(std::abs(sub_expected - full_expected), 0.05 * full_expected);  // k matters here
 }
+
+// With MWR heads the surrogate carries alpha/2 sum_j ||W_j - W_0||^2 (+ biases); the metric of
+// CG adds its Hessian, which for the parameters inside the trust region (W_0 is outside) is
+// alpha on every W_j and b_j entry and 0 on the encoder: checked against that closed form.
+TEST(FisherVectorProduct, AddsTheCurvatureOfTheMwrPenalty) {
+  torch::set_num_threads(1);
+  EnvSpec spec;
+  spec.name = "corridor";
+  spec.observation = Box::unbounded({12, 3});
+  spec.action = Box::uniform({3}, 100.f, 900.f);
+  spec.controlled_cells = {2, 6, 9};
+  PolicyConfig c;
+  c.network = "conv";
+  c.channels = {4, 4};
+  c.kernels = {3, 3};
+  c.heads = "mwr";
+  c.mwr_alpha = 2.5;
+  torch::manual_seed(2);
+  GaussianPolicy policy(c, spec);
+  {  // heads away from their reference, so that the penalty is not at its minimum
+    torch::NoGradGuard g;
+    policy->heads->mean_weight.add_(torch::randn_like(policy->heads->mean_weight));
+  }
+  const torch::Tensor obs = torch::randn({16, 12, 3});
+  GaussianDist old = policy->dist(obs);
+  old = {old.mean.detach(), old.log_std.detach()};
+  std::vector<torch::Tensor> params;
+  std::vector<torch::Tensor> mask;
+  for (const auto& kv : policy->named_parameters()) {
+    if (kv.key().find("ref_") != std::string::npos) continue;  // W_0: outside the trust region
+    params.push_back(kv.value());
+    const bool head = kv.key() == "heads.mean_weight" || kv.key() == "heads.mean_bias";
+    mask.push_back(torch::full({kv.value().numel()}, head ? 1.f : 0.f));
+  }
+  const torch::Tensor m = torch::cat(mask);
+  ASSERT_GT(m.sum().item<float>(), 0.f);
+  const FisherVectorProduct fisher(policy, obs, old, params, 0.1);
+  const FisherVectorProduct with_penalty(policy, obs, old, params, 0.1, {}, 0,
+                                         policy->regularizer());
+  torch::manual_seed(5);
+  for (int k = 0; k < 3; ++k) {
+    const torch::Tensor v = torch::randn({m.numel()});
+    EXPECT_LT((with_penalty(v) - fisher(v) - 2.5 * m * v).abs().max().item<double>(), 1e-5);
+  }
+}

@@ -91,6 +91,7 @@ torch::jit::Module export_module(GaussianPolicy& p) {
     src << "    f = h.index_select(2, self.cell_index).transpose(1, 2)\n";
     src << "    mean = (f * self.mean_weight).sum(-1) + self.mean_bias\n";
   }
+  if (cfg.bounded_mean) src << "    mean = torch.tanh(mean)\n";
   src << "    a = " << (cfg.squash == "tanh" ? "torch.tanh(mean)" : "mean")
       << " * self.act_scale + self.act_offset\n";
   src << "    return torch.max(torch.min(a, self.act_high), self.act_low)\n";

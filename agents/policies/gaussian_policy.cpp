@@ -73,12 +73,15 @@ GaussianPolicyImpl::GaussianPolicyImpl(const PolicyConfig& cfg, const EnvSpec& s
   if (!state_log_std)
     log_std = register_parameter("log_std", torch::full({act_size_}, cfg.init_log_std));
   if (cfg.init_mean != 0.0) {  // the output bias sets the initial mean
+    if (cfg.bounded_mean && !(std::abs(cfg.init_mean) < 1.0))
+      throw InputError(what + ": init_mean must lie in (-1, 1) with bounded_mean");
+    const double bias = cfg.bounded_mean ? std::atanh(cfg.init_mean) : cfg.init_mean;
     torch::NoGradGuard ng;
     if (mlp) {
-      mlp->layers().back()->bias.fill_(cfg.init_mean);
+      mlp->layers().back()->bias.fill_(bias);
     } else {
-      heads->mean_bias.fill_(cfg.init_mean);
-      if (heads->ref_mean_bias.defined()) heads->ref_mean_bias.fill_(cfg.init_mean);
+      heads->mean_bias.fill_(bias);
+      if (heads->ref_mean_bias.defined()) heads->ref_mean_bias.fill_(bias);
     }
   }
 }
@@ -153,6 +156,7 @@ GaussianDist GaussianPolicyImpl::dist(const torch::Tensor& obs) {
     d.mean = out.mean;
     raw_log_std = out.log_std;
   }
+  if (cfg_.bounded_mean) d.mean = torch::tanh(d.mean);
   if (!raw_log_std.defined()) raw_log_std = log_std.unsqueeze(0).expand({batch, act_size_});
   d.log_std = torch::clamp_min(raw_log_std, cfg_.min_log_std);
   return d;

@@ -1,5 +1,7 @@
 #include "agents/policies/policy_config.hpp"
 
+#include <cmath>
+
 namespace lwrl {
 
 PolicyConfig PolicyConfig::read(const Config& s) {
@@ -29,6 +31,10 @@ PolicyConfig PolicyConfig::read(const Config& s) {
   c.last_layer_scale = s.get<double>("last_layer_scale", c.last_layer_scale, positive());
   c.init_mean = s.get<double>("init_mean", c.init_mean);
   c.squash = s.choice("squash", c.squash, {"clip", "tanh"});
+  c.bounded_mean = s.get<bool>("bounded_mean", c.bounded_mean);
+  if (c.bounded_mean && !(std::abs(c.init_mean) < 1.0))
+    s.fail("init_mean", "expected a value in (-1, 1) with bounded_mean: true (the mean is tanh of "
+                        "the output), got " + std::to_string(c.init_mean));
   return c;
 }
 

@@ -29,6 +29,11 @@ struct PolicyConfig {
   // every draw moves the applied action and the deterministic action tanh(mu) is the median
   // of the applied one. With tanh, init_mean is the mean of u (applied: tanh(init_mean)).
   std::string squash = "clip";
+  // true: the mean is tanh of the network's output, so it stays inside the box [-1, 1] of
+  // policy space; the Gaussian draw around it is still clipped (or squashed). A mean cannot then
+  // leave the box, where clipped draws carry no gradient and the policy stops metering for good;
+  // init_mean must lie in (-1, 1) and is the initial mean itself.
+  bool bounded_mean = false;
   static PolicyConfig read(const Config& section);  // defaults for every key
 };
 

@@ -58,7 +58,7 @@ TEST(MpiCli, BadInputOnEveryRankExitsTwo) {
                             " --set train.num_envs=3 --no-eval --out " + d.file("run")));
   EXPECT_EQ(r.code, 2) << r.output;
   EXPECT_LT(r.seconds, 30.0);
-  EXPECT_NE(r.output.find("train.num_envs: expected a multiple of the 2 MPI ranks"),
+  EXPECT_NE(r.output.find("train.num_envs: expected a multiple of the 2 ranks"),
             std::string::npos) << r.output;
 }
 

@@ -9,6 +9,7 @@
 
 #include "agents/policies/gaussian_policy.hpp"
 #include "core/error.hpp"
+#include "tests/support/test_support.hpp"
 
 using namespace lwrl;
 
@@ -238,4 +239,33 @@ TEST(GaussianPolicy, TanhSquashEntropyMatchesQuadrature) {
     // and below the Gaussian's: tanh contracts
     EXPECT_LT(h, GaussianPolicyImpl::entropy(d)[0].item<double>());
   }
+}
+
+// policy.bounded_mean: the mean is tanh of the output, inside (-1, 1) however large the weights,
+// and starts at init_mean itself; init_mean outside (-1, 1) is an error naming the key.
+TEST(GaussianPolicy, BoundedMeanStaysInsideTheBoxAndStartsAtInitMean) {
+  PolicyConfig c;
+  c.bounded_mean = true;
+  c.init_mean = 0.8;
+  c.last_layer_scale = 1e-6;
+  EnvSpec s;
+  s.name = "toy";
+  s.observation = Box::unbounded({4});
+  s.action = Box::uniform({3}, 180.f, 1900.f);
+  torch::manual_seed(9);
+  GaussianPolicy pol(c, s);
+  const auto obs = torch::randn({16, 4});
+  EXPECT_LT((pol->mean_action(obs) - 0.8).abs().max().item<double>(), 1e-4);
+  {
+    torch::NoGradGuard g;
+    for (auto& p : pol->mlp->parameters()) p.mul_(1e6);  // outputs of +-1e5 and more
+  }
+  const auto mean = pol->mean_action(obs * 100);
+  EXPECT_LE(mean.abs().max().item<float>(), 1.f);
+  EXPECT_GT(mean.abs().max().item<float>(), 0.99f);
+  const std::string msg = lwrl::testing::input_error_of([] {
+    PolicyConfig::read(Config::from_string("bounded_mean: true\ninit_mean: 1.0\n", "p.yaml"));
+  });
+  EXPECT_NE(msg.find("init_mean"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("(-1, 1)"), std::string::npos) << msg;
 }

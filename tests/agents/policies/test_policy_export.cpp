@@ -97,13 +97,17 @@ TEST(PolicyExport, TanhSquashedPolicyMatchesAfterReload) {
   PolicyConfig c;
   c.squash = "tanh";
   c.init_mean = 2.0;
-  GaussianPolicy p = make_policy(c, mlp_spec(), 3);
-  const fs::path path = out_dir() / "tanh_policy.pt";
-  export_policy(p, path.string());
-  auto m = torch::jit::load(path.string());
-  const auto obs = random_obs(mlp_spec(), 64);
-  const auto expect = p->to_env_action(p->mean_action(obs));
-  expect_agree(m.forward({obs}).toTensor(), expect);
+  for (bool bounded : {false, true}) {
+    c.bounded_mean = bounded;
+    c.init_mean = bounded ? 0.7 : 2.0;
+    GaussianPolicy p = make_policy(c, mlp_spec(), 3);
+    const fs::path path = out_dir() / "tanh_policy.pt";
+    export_policy(p, path.string());
+    auto m = torch::jit::load(path.string());
+    const auto obs = random_obs(mlp_spec(), 64);
+    const auto expect = p->to_env_action(p->mean_action(obs));
+    expect_agree(m.forward({obs}).toTensor(), expect);
+  }
 }
 
 TEST(PolicyExport, ConvMwrPolicyMatchesAndRunsAsController) {

@@ -16,6 +16,10 @@ baseline:
 algo:
   name: trpo
   step_size: 0.01
+  # rllab damps the Fisher matrix by 1e-5; in float32 that leaves it so ill-conditioned that
+  # CG steps follow rounding (2 of 3 seeds ended below the initial policy). 0.1 (Spinning Up,
+  # OpenAI Baselines) makes the steps reproducible and the training stable: README, Bay Bridge.
+  cg_damping: 0.1
 train:
   iterations: 100
   batch_size: 4800

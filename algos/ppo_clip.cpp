@@ -32,7 +32,6 @@ UpdateStats PpoClip::update(GaussianPolicy& policy, const UpdateData& data) {
   // run repeats an uninterrupted one.
   auto gen = at::detail::createCPUGenerator(data.seed);
   const auto params = policy->trainable_parameters();
-  // The loss over the whole batch (LossBefore / LossAfter).
   // The log-probabilities whose ratio is clipped: of the joint action [B], or of each element
   // [B, A] (the advantage then applies to every element).
   const bool per_action = cfg_.per_action_ratio;
@@ -48,6 +47,7 @@ UpdateStats PpoClip::update(GaussianPolicy& policy, const UpdateData& data) {
   const torch::Tensor old_ratio_log_probs =
       per_action ? GaussianPolicyImpl::log_prob_elements(data.old_dist, data.actions)
                  : data.old_log_probs;
+  // The loss over the whole batch (LossBefore / LossAfter).
   const auto batch_loss = [&](const GaussianDist& d) {
     torch::NoGradGuard g;
     const torch::Tensor obj =

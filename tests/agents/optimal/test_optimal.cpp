@@ -19,26 +19,16 @@
 #include "envs/freeway/freeway.hpp"
 #include "envs/scenario/beats_import.hpp"
 #include "envs/scenario/builtin.hpp"
+#include "tests/support/scenario_builders.hpp"
 #include "tests/support/test_support.hpp"
 
 using namespace lwrl;
 
 namespace {
 
-Cell cell(double capacity = 2000) {
-  Cell c;
-  c.length_m = 200;
-  c.capacity_vph_per_lane = capacity;
-  c.free_flow_speed_kph = 100;
-  c.congestion_speed_kph = 25;
-  return c;
-}
+Cell cell(double capacity = 2000) { return lwrl::testing::triangular_cell(200, capacity, 100, 25); }
 
-Profile constant(double v) {
-  Profile p;
-  p.values = {v};
-  return p;
-}
+Profile constant(double v) { return lwrl::testing::constant_profile(v); }
 
 // A small corridor with a bottleneck in the last cell and an off-ramp upstream of the first
 // on-ramp: a mainline queue from the merge blocks the exiting traffic, which metering avoids.

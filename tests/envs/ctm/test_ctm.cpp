@@ -10,6 +10,7 @@
 #include "core/rng.hpp"
 #include "envs/ctm/ctm.hpp"
 #include "envs/scenario/builtin.hpp"
+#include "tests/support/scenario_builders.hpp"
 
 using namespace lwrl;
 
@@ -18,21 +19,9 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 
 // 1 km, 1 lane, C 1800 veh/h, vf 90 km/h, w 30 km/h, dt 10 s: per step the capacity is 5 veh,
 // vf dt / L = 0.25, w dt / L = 1/12, jam = 1800/90 + 1800/30 = 80 veh.
-Cell hand_cell() {
-  Cell c;
-  c.length_m = 1000;
-  c.lanes = 1;
-  c.capacity_vph_per_lane = 1800;
-  c.free_flow_speed_kph = 90;
-  c.congestion_speed_kph = 30;
-  return c;
-}
+Cell hand_cell() { return lwrl::testing::triangular_cell(1000, 1800, 90, 30); }
 
-Profile constant(double v) {
-  Profile p;
-  p.values = {v};
-  return p;
-}
+Profile constant(double v) { return lwrl::testing::constant_profile(v); }
 
 Scenario hand_scenario(int cells) {
   Scenario s;

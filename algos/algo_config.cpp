@@ -8,7 +8,7 @@ namespace lwrl {
 
 namespace {
 // The keys each algorithm reads, besides the common ones (name, discount, gae_lambda,
-// center_advantages, entropy_coef).
+// center_advantages, entropy_coef, mean_bound_coef, mean_bound).
 const std::vector<std::string> kNpoKeys = {"step_size",       "cg_iters",       "cg_damping",
                                            "backtrack_ratio", "max_backtracks", "accept_violation",
                                            "fvp_subsample"};
@@ -19,7 +19,8 @@ const std::vector<std::string> kPpoClipKeys = {"learning_rate", "epochs",     "m
 const std::vector<std::string> kPpoPenaltyKeys = {"step_size",   "initial_penalty", "min_penalty",
                                                   "max_penalty", "lbfgs_iters",     "max_penalty_itr"};
 const std::vector<std::string> kCommonKeys = {"name", "discount", "gae_lambda",
-                                              "center_advantages", "entropy_coef"};
+                                              "center_advantages", "entropy_coef",
+                                              "mean_bound_coef", "mean_bound"};
 
 const std::vector<std::string>& keys_of(const std::string& name) {
   if (name == "trpo" || name == "tnpg") return kNpoKeys;
@@ -69,6 +70,8 @@ AlgoConfig AlgoConfig::read(const Config& c) {
   a.gae_lambda = c.get("gae_lambda", a.gae_lambda, between(0, 1));
   a.center_advantages = c.get("center_advantages", a.center_advantages);
   a.entropy_coef = c.get("entropy_coef", a.entropy_coef, non_negative());
+  a.mean_bound_coef = c.get("mean_bound_coef", a.mean_bound_coef, non_negative());
+  a.mean_bound = c.get("mean_bound", a.mean_bound, positive());
   // Only the chosen algorithm's keys are read, so the resolved config.yaml lists just those.
   if (a.name == "trpo" || a.name == "tnpg") {
     a.step_size = c.get("step_size", a.step_size, positive());

@@ -16,6 +16,8 @@ struct AlgoConfig {
   double gae_lambda = 0.97;
   bool center_advantages = true;
   double entropy_coef = 0.0;       // bonus added to every surrogate
+  // Penalty c_B mean(max(0, |mu| - b)^2) on policy-space means beyond b (0: off).
+  double mean_bound_coef = 0.0, mean_bound = 1.0;
   // NPO family (TRPO, TNPG): mean KL(old || new) <= step_size.
   double step_size = 0.01;
   int cg_iters = 10;

@@ -22,13 +22,26 @@ UpdateData update_data(const Batch& batch, const Shard& shard, uint64_t seed) {
 }
 
 torch::Tensor surrogate_loss(GaussianPolicy& policy, const GaussianDist& dist,
-                             const UpdateData& data, double entropy_coef) {
+                             const UpdateData& data, const AlgoConfig& cfg) {
   const torch::Tensor ratio =
       torch::exp(GaussianPolicyImpl::log_prob(dist, data.actions) - data.old_log_probs);
   const Shard& s = data.shard;
-  torch::Tensor loss = -s.mean(ratio * data.advantages) + s.once(policy->regularizer());
-  if (entropy_coef > 0) loss = loss - entropy_coef * s.mean(GaussianPolicyImpl::entropy(dist));
-  return loss;
+  return -s.mean(ratio * data.advantages) + s.once(policy->regularizer()) +
+         distribution_terms(dist, cfg, s, s.global_rows);
+}
+
+torch::Tensor mean_bound_penalty(const torch::Tensor& mean, double bound) {
+  return torch::relu(mean.abs() - bound).square().mean(-1);
+}
+
+torch::Tensor distribution_terms(const GaussianDist& dist, const AlgoConfig& cfg,
+                                 const Shard& shard, int64_t count) {
+  torch::Tensor t = torch::zeros({}, dist.mean.options());
+  if (cfg.entropy_coef > 0)
+    t = t - cfg.entropy_coef * shard.mean(GaussianPolicyImpl::entropy(dist), count);
+  if (cfg.mean_bound_coef > 0)
+    t = t + cfg.mean_bound_coef * shard.mean(mean_bound_penalty(dist.mean, cfg.mean_bound), count);
+  return t;
 }
 
 torch::Tensor mean_kl(const GaussianDist& old_dist, const GaussianDist& dist, const Shard& shard) {

@@ -49,12 +49,22 @@ class Algorithm {
   AlgoConfig cfg_;
 };
 
-// The importance-sampled surrogate loss  L = -mean(ratio A) - c_H mean(H) + regulariser
+// The importance-sampled surrogate loss  L = -mean(ratio A) + regulariser + distribution terms
 // (Schulman et al. 2015, eq. 14; docs/algorithms.md); ratio = exp(log pi(a|s) - log pi_old(a|s)).
 // In distributed training both return this rank's share (Shard::mean): data.shard.total of
 // the value is the batch's.
 torch::Tensor surrogate_loss(GaussianPolicy& policy, const GaussianDist& dist,
-                             const UpdateData& data, double entropy_coef);
+                             const UpdateData& data, const AlgoConfig& cfg);
+// The terms of every objective that depend on the distribution alone, averaged over `count`
+// global rows (this rank's share):
+//   - c_H mean(H)                                entropy bonus (entropy_coef)
+//   + c_B mean(mean_j max(0, |mu_j| - b)^2)      mean-bound penalty (mean_bound_coef, mean_bound)
+// The penalty keeps a mean near the box [-1, 1] where the draws are clipped: beyond it every
+// draw applies the same action and carries no gradient (rl_games' "bounds loss").
+torch::Tensor distribution_terms(const GaussianDist& dist, const AlgoConfig& cfg,
+                                 const Shard& shard, int64_t count);
+// Per row: mean_j max(0, |mu_j| - bound)^2.
+torch::Tensor mean_bound_penalty(const torch::Tensor& mean, double bound);
 // Mean KL(pi_old || pi) over the batch.
 torch::Tensor mean_kl(const GaussianDist& old_dist, const GaussianDist& dist,
                       const Shard& shard = {});

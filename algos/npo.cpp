@@ -48,7 +48,7 @@ UpdateStats Npo::update(GaussianPolicy& policy, const UpdateData& data) {
   const Shard& shard = data.shard;  // sums over the ranks (identities in one process)
 
   const torch::Tensor loss_before_t =
-      surrogate_loss(policy, policy->dist(data.obs), data, cfg_.entropy_coef);
+      surrogate_loss(policy, policy->dist(data.obs), data, cfg_);
   const double loss_before = shard.total(loss_before_t.item<double>());
   const torch::Tensor g = shard.total(flat_grad(loss_before_t, params));
 
@@ -81,7 +81,7 @@ UpdateStats Npo::update(GaussianPolicy& policy, const UpdateData& data) {
       backtracks = k;
       set_flat_params(params, theta0 - std::pow(cfg_.backtrack_ratio, k) * full_step);
       const GaussianDist d = policy->dist(data.obs);
-      loss_after = shard.total(surrogate_loss(policy, d, data, cfg_.entropy_coef).item<double>());
+      loss_after = shard.total(surrogate_loss(policy, d, data, cfg_).item<double>());
       kl_after = shard.total(mean_kl(data.old_dist, d, shard).item<double>());
       if (std::isfinite(loss_after) && std::isfinite(kl_after) && loss_after < loss_before &&
           kl_after <= delta) {

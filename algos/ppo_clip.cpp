@@ -52,7 +52,8 @@ UpdateStats PpoClip::update(GaussianPolicy& policy, const UpdateData& data) {
     torch::NoGradGuard g;
     const torch::Tensor obj =
         objective(ratio_log_probs(d, data.actions), old_ratio_log_probs, data.advantages);
-    return s.total((-s.mean(obj)).item<double>()) + policy->regularizer().item<double>();
+    return s.total((-s.mean(obj) + distribution_terms(d, cfg_, s, s.global_rows)).item<double>()) +
+           policy->regularizer().item<double>();
   };
   const double loss_before = batch_loss(policy->dist(data.obs));
   double last_loss = 0, clip_fraction = 0;
@@ -70,9 +71,8 @@ UpdateStats PpoClip::update(GaussianPolicy& policy, const UpdateData& data) {
         const GaussianDist d = policy->dist(data.obs.index_select(0, idx));
         logp = ratio_log_probs(d, data.actions.index_select(0, idx));
         old_logp = old_ratio_log_probs.index_select(0, idx);
-        loss = -s.mean(objective(logp, old_logp, adv), mb) + loss;
-        if (cfg_.entropy_coef > 0)
-          loss = loss - cfg_.entropy_coef * s.mean(GaussianPolicyImpl::entropy(d), mb);
+        loss = -s.mean(objective(logp, old_logp, adv), mb) + loss +
+               distribution_terms(d, cfg_, s, mb);
       }
       adam_.zero_grad();
       if (loss.requires_grad()) loss.backward();

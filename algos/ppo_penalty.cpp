@@ -14,7 +14,7 @@ UpdateStats PpoPenalty::update(GaussianPolicy& policy, const UpdateData& data) {
   double loss_before;
   {
     torch::NoGradGuard g;
-    loss_before = s.total(surrogate_loss(policy, policy->dist(data.obs), data, cfg_.entropy_coef)
+    loss_before = s.total(surrogate_loss(policy, policy->dist(data.obs), data, cfg_)
                               .item<double>());
   }
   double loss_after = loss_before, kl = 0.0;
@@ -28,7 +28,7 @@ UpdateStats PpoPenalty::update(GaussianPolicy& policy, const UpdateData& data) {
     auto closure = [&]() -> torch::Tensor {
       lbfgs.zero_grad();
       const GaussianDist d = policy->dist(data.obs);
-      torch::Tensor loss = surrogate_loss(policy, d, data, cfg_.entropy_coef) +
+      torch::Tensor loss = surrogate_loss(policy, d, data, cfg_) +
                            beta * mean_kl(data.old_dist, d, s);
       loss.backward();
       if (!s.distributed()) return loss;
@@ -39,7 +39,7 @@ UpdateStats PpoPenalty::update(GaussianPolicy& policy, const UpdateData& data) {
     {
       torch::NoGradGuard g;
       const GaussianDist d = policy->dist(data.obs);
-      loss_after = s.total(surrogate_loss(policy, d, data, cfg_.entropy_coef).item<double>());
+      loss_after = s.total(surrogate_loss(policy, d, data, cfg_).item<double>());
       kl = s.total(mean_kl(data.old_dist, d, s).item<double>());
     }
     kept = std::isfinite(loss_after) && std::isfinite(kl) && kl <= cfg_.step_size;

@@ -8,12 +8,10 @@ Vpg::Vpg(const AlgoConfig& cfg, GaussianPolicy& policy)
 
 UpdateStats Vpg::update(GaussianPolicy& policy, const UpdateData& data) {
   const Shard& s = data.shard;  // distributed: this rank's share, gradients summed over ranks
-  // L = -mean(log pi(a|s) A) - c_H mean(H) + regulariser: the same objective before and after.
+  // L = -mean(log pi(a|s) A) + regulariser + distribution terms: the same objective before and after.
   const auto pg_loss = [&](const GaussianDist& d) {
-    torch::Tensor l = -s.mean(GaussianPolicyImpl::log_prob(d, data.actions) * data.advantages) +
-                      s.once(policy->regularizer());
-    if (cfg_.entropy_coef > 0) l = l - cfg_.entropy_coef * s.mean(GaussianPolicyImpl::entropy(d));
-    return l;
+    return -s.mean(GaussianPolicyImpl::log_prob(d, data.actions) * data.advantages) +
+           s.once(policy->regularizer()) + distribution_terms(d, cfg_, s, s.global_rows);
   };
   torch::Tensor loss = pg_loss(policy->dist(data.obs));
   adam_.zero_grad();

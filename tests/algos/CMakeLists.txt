@@ -1,4 +1,4 @@
-foreach(t conjugate_gradient npo ppo vpg algo_config)
+foreach(t conjugate_gradient npo ppo vpg algo_config mean_bound)
   lwrl_test(test_${t} SOURCES test_${t}.cpp LIBS lwrl_algos)
   lwrl_use_torch(test_${t})
 endforeach()

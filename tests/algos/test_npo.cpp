@@ -57,13 +57,13 @@ TEST(Trpo, StepStaysWithinKlBoundAndImprovesSurrogate) {
     double before;
     {
       torch::NoGradGuard g;
-      before = surrogate_loss(policy, policy->dist(d.obs), d, 0.0).item<double>();
+      before = surrogate_loss(policy, policy->dist(d.obs), d, AlgoConfig{}).item<double>();
     }
     const UpdateStats s = trpo.update(policy, d);
     torch::NoGradGuard g;
     const GaussianDist after = policy->dist(d.obs);
     const double kl = mean_kl(d.old_dist, after).item<double>();
-    const double loss = surrogate_loss(policy, after, d, 0.0).item<double>();
+    const double loss = surrogate_loss(policy, after, d, AlgoConfig{}).item<double>();
     EXPECT_LE(kl, delta) << "delta " << delta;
     EXPECT_LE(loss, before);
     EXPECT_EQ(s.at("StepAccepted"), 1.0);
@@ -137,7 +137,7 @@ TEST(Tnpg, FollowsGarageOneStepKeptOnlyWhenItImproves) {
     double loss0;
     {
       torch::NoGradGuard g;
-      loss0 = surrogate_loss(probe, probe->dist(d.obs), d, 0.0).item<double>();
+      loss0 = surrogate_loss(probe, probe->dist(d.obs), d, AlgoConfig{}).item<double>();
     }
     AlgoConfig take = cfg;
     take.accept_violation = true;
@@ -147,7 +147,7 @@ TEST(Tnpg, FollowsGarageOneStepKeptOnlyWhenItImproves) {
     {
       torch::NoGradGuard g;
       const GaussianDist after = probe->dist(d.obs);
-      loss1 = surrogate_loss(probe, after, d, 0.0).item<double>();
+      loss1 = surrogate_loss(probe, after, d, AlgoConfig{}).item<double>();
       kl1 = mean_kl(d.old_dist, after).item<double>();
     }
     const bool improves = std::isfinite(loss1) && std::isfinite(kl1) && loss1 < loss0 && kl1 <= delta;
@@ -199,7 +199,7 @@ TEST(Npo, FvpSubsampleUsesEveryKthSample) {
     for (int64_t i = 0; i < n; ++i) H[i] = flat_grad(gk[i], params, false, true);
     H = (H + damping * torch::eye(n)).to(torch::kFloat64);
     const torch::Tensor g =
-        flat_grad(surrogate_loss(policy, policy->dist(d.obs), d, 0.0), params).to(torch::kFloat64);
+        flat_grad(surrogate_loss(policy, policy->dist(d.obs), d, AlgoConfig{}), params).to(torch::kFloat64);
     const torch::Tensor x = torch::linalg_solve(H, g.unsqueeze(1)).squeeze(1);
     const double expected = std::sqrt(2 * delta / x.dot(H.matmul(x)).item<double>());
     AlgoConfig cfg;

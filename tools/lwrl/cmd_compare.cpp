@@ -6,6 +6,7 @@
 #include "core/error.hpp"
 #include "experiments/report.hpp"
 #include "experiments/run_dir.hpp"
+#include "experiments/run_policy.hpp"
 #include "tools/lwrl/commands.hpp"
 #include "tools/lwrl/load_controller.hpp"
 
@@ -31,13 +32,11 @@ int compare_cmd(const CompareArgs& a) {
   std::vector<std::unique_ptr<Controller>> owned;
   std::vector<std::pair<std::string, Controller*>> learned;
   for (auto& [label, dir] : runs) {
-    const std::string pt = dir + "/policy.pt";
-    if (!fs::exists(pt)) throw InputError(dir + ": no policy.pt in this run directory");
     if (label.empty()) {
       label = fs::path(dir).lexically_normal().parent_path().filename().string();
       if (label.empty()) label = fs::path(dir).filename().string();
     }
-    owned.push_back(load_policy(pt, exp, label));
+    owned.push_back(load_run_controller(dir, exp, label));  // transferred on another corridor
     learned.push_back({label, owned.back().get()});
   }
   const int episodes = a.episodes > 0 ? a.episodes : exp.eval.episodes;

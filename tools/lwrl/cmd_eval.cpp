@@ -5,6 +5,7 @@
 
 #include "core/error.hpp"
 #include "experiments/report.hpp"
+#include "experiments/run_policy.hpp"
 #include "tools/lwrl/commands.hpp"
 #include "tools/lwrl/load_controller.hpp"
 
@@ -33,11 +34,12 @@ int eval(const EvalArgs& a) {
   if (!a.controller.empty()) {
     c = load_expert(a.controller, exp);
     label = display_label(a.controller);
+  } else if (!a.run_dir.empty()) {  // on another corridor the run's policy is transferred
+    label = Experiment::load(a.run_dir + "/config.yaml").name;
+    c = load_run_controller(a.run_dir, exp, label);
   } else {
-    const std::string pt = a.policy.empty() ? a.run_dir + "/policy.pt" : a.policy;
-    if (!fs::exists(pt)) throw InputError(pt + ": no such policy file (run lwrl export first?)");
-    label = a.run_dir.empty() ? fs::path(pt).stem().string() : exp.name;
-    c = load_policy(pt, exp, label);
+    label = fs::path(a.policy).stem().string();
+    c = load_policy(a.policy, exp, label);
   }
   const int episodes = a.episodes > 0 ? a.episodes : exp.eval.episodes;
   Evaluation e = evaluate(exp.eval_env_factory, *c, episodes,
@@ -58,7 +60,8 @@ void add_eval(CLI::App& app, Action& run) {
   c->add_option("--policy", a->policy, "A TorchScript policy.pt")->check(CLI::ExistingFile);
   c->add_option("--controller", a->controller, "An expert controller")
       ->check(CLI::IsMember({"norm", "alinea", "fixed", "optimal"}));
-  c->add_option("--env", a->env, "Experiment YAML giving the env (default RUN_DIR/config.yaml)")
+  c->add_option("--env", a->env, "Experiment YAML giving the env (default RUN_DIR/config.yaml; another corridor: "
+                 "the run's policy is transferred)")
       ->check(CLI::ExistingFile);
   c->add_option("--set", a->sets, "Override a key of the experiment (repeatable)");
   c->add_option("--episodes", a->episodes, "Episodes (default eval.episodes)")

@@ -1,4 +1,4 @@
-foreach(t gaussian_policy baseline policy_export)
+foreach(t gaussian_policy baseline policy_export transfer)
   lwrl_test(test_${t} SOURCES test_${t}.cpp LIBS lwrl_policies)
   lwrl_use_torch(test_${t})
 endforeach()

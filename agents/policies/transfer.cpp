@@ -1,0 +1,68 @@
+#include "agents/policies/transfer.hpp"
+
+#include "core/error.hpp"
+
+namespace lwrl {
+
+bool same_layout(const EnvSpec& a, const EnvSpec& b) {
+  return a.observation.shape == b.observation.shape && a.controlled_cells == b.controlled_cells &&
+         a.action.low == b.action.low && a.action.high == b.action.high;
+}
+
+GaussianPolicy transfer_policy(GaussianPolicy& source, const EnvSpec& target,
+                               const RunningMeanStd& target_obs_stats) {
+  const PolicyConfig& cfg = source->config();
+  const std::string what = "transfer of a policy for " + source->spec().name + " to " + target.name;
+  if (!source->encoder)
+    throw InputError(what + ": only conv policies transfer (an MLP's input is the size of the "
+                     "corridor it was trained on)");
+  if (source->heads->sharing() == HeadSharing::independent)
+    throw InputError(what + ": independent heads have no head for a ramp of another corridor "
+                     "(shared and mwr heads transfer)");
+  const auto& src_shape = source->spec().observation.shape;
+  const auto& dst_shape = target.observation.shape;
+  if (dst_shape.size() != 2 || dst_shape[1] != src_shape[1])
+    throw InputError(what + ": the target observation " + target.observation.describe() +
+                     " does not have the source's " + std::to_string(src_shape[1]) +
+                     " features per cell");
+  if (target_obs_stats.dim() != target.obs_size())
+    throw InputError(what + ": observation statistics of size " +
+                     std::to_string(target_obs_stats.dim()) + ", the target's observation has " +
+                     std::to_string(target.obs_size()));
+
+  GaussianPolicy out(cfg, target);
+  torch::NoGradGuard ng;
+  // Encoder: the same weights, whatever the number of cells.
+  auto src_enc = source->encoder->named_parameters();
+  for (auto& kv : out->encoder->named_parameters()) kv.value().copy_(src_enc[kv.key()]);
+  // Heads: shared as they are; mwr: W_0, b_0 for every target ramp (and as the new W_0).
+  RampHeadsImpl& s = *source->heads;
+  RampHeadsImpl& d = *out->heads;
+  const auto place = [](torch::Tensor& dst, const torch::Tensor& src) {
+    dst.copy_(src.reshape({1, -1}).expand_as(dst.reshape({dst.size(0), -1})).reshape(dst.sizes()));
+  };
+  if (s.sharing() == HeadSharing::shared) {
+    place(d.mean_weight, s.mean_weight);
+    place(d.mean_bias, s.mean_bias);
+    if (s.has_log_std_head()) {
+      place(d.log_std_weight, s.log_std_weight);
+      place(d.log_std_bias, s.log_std_bias);
+    }
+  } else {  // mwr
+    place(d.mean_weight, s.ref_mean_weight);
+    place(d.mean_bias, s.ref_mean_bias);
+    d.ref_mean_weight.copy_(s.ref_mean_weight);
+    d.ref_mean_bias.copy_(s.ref_mean_bias);
+    if (s.has_log_std_head()) {
+      place(d.log_std_weight, s.ref_log_std_weight);
+      place(d.log_std_bias, s.ref_log_std_bias);
+      d.ref_log_std_weight.copy_(s.ref_log_std_weight);
+      d.ref_log_std_bias.copy_(s.ref_log_std_bias);
+    }
+  }
+  if (source->log_std.defined()) out->log_std.fill_(source->log_std.mean().item<double>());
+  out->set_obs_stats(target_obs_stats);
+  return out;
+}
+
+}  // namespace lwrl

@@ -154,6 +154,8 @@ MeteringPlan plan_optimal_metering(const MeteringProblem& p, const MeteringLpOpt
     bad(p, "decision_dt_s must be a multiple of sim_dt_s");
   if (!is_multiple(p.duration_s, p.decision_dt_s))
     bad(p, "duration_s must be a multiple of decision_dt_s");
+  if (!(o.capacity_margin >= 0 && o.capacity_margin < 1))
+    bad(p, "capacity_margin must lie in [0, 1)");
   if (!(o.flow_weight >= 0) || !(o.congestion_penalty >= 0))
     bad(p, "flow_weight and congestion_penalty must be non-negative");
   const double dt = resolve_lp_dt(p, o), h = dt / 3600.0;
@@ -161,7 +163,16 @@ MeteringPlan plan_optimal_metering(const MeteringProblem& p, const MeteringLpOpt
   const int per_decision = static_cast<int>(std::lround(p.decision_dt_s / dt));
   const int D = static_cast<int>(std::lround(p.duration_s / p.decision_dt_s));
   const int K = D * per_decision;
-  const std::vector<LpCellGroup> G = group_cells(s, dt);
+  std::vector<LpCellGroup> G = group_cells(s, dt);
+  // Headroom below the capacity of groups with a capacity drop: a plan at exactly capacity
+  // tips the replay into congestion, and in envs/ctm congestion costs the drop.
+  for (LpCellGroup& g : G) {
+    bool drop = false;
+    for (int c = g.first_cell; c <= g.last_cell; ++c) drop |= s.cells[c].capacity_drop > 0;
+    if (!drop) continue;
+    g.capacity_veh *= 1.0 - o.capacity_margin;
+    g.critical_veh *= 1.0 - o.capacity_margin;
+  }
   const std::size_t NG = G.size(), N = s.cells.size();
   for (const LpCellGroup& g : G)
     if (g.vf_frac > 1 + 1e-9 || g.w_frac > 1 + 1e-9)

@@ -38,6 +38,9 @@ struct MeteringLpOptions {
   // Cost per vehicle-step above a group's critical vehicles (in vehicle-steps): the LP has no
   // capacity drop, so this tells it that mainline congestion costs more than a ramp queue.
   double congestion_penalty = 0.05;
+  // Fraction of capacity the plan leaves unused in cell groups with a capacity drop (0: plan
+  // at capacity; the LP's value is then a lower bound on every controller's VHT).
+  double capacity_margin = 0.02;
   bool queue_limits = true;  // the scenario's queue_limit_veh as hard bounds
   LpSolveOptions solver{"barrier"};  // the interior point method: far faster than simplex here
 };

@@ -1,5 +1,5 @@
 // optimal_lp_bench [SCENARIO] [--lp-dt S] [--method dual|primal|barrier] [--start-h H] [--hours H]
-// [--penalty P] [--no-drop] [--log]: solves the optimal
+// [--penalty P] [--margin M] [--no-drop] [--log]: solves the optimal
 // metering LP of the freeway env on SCENARIO (default i210e: 12:00-16:00 after the 30 min
 // warm-up, decisions of 32 s, noise-free day), prints its size and times, then replays the plan
 // on the CTM and compares the VHT with the LP's and with NoRM, ALINEA and a fixed rate.
@@ -34,8 +34,9 @@ int main(int argc, char** argv) {
       else if (a == "--start-h" && i + 1 < argc) fc.start_s = 3600 * std::atof(argv[++i]);
       else if (a == "--hours" && i + 1 < argc) fc.duration_s = 3600 * std::atof(argv[++i]);
       else if (a == "--penalty" && i + 1 < argc) lo.congestion_penalty = std::atof(argv[++i]);
+      else if (a == "--margin" && i + 1 < argc) lo.capacity_margin = std::atof(argv[++i]);
       else if (!a.empty() && a[0] != '-') fc.scenario = a;
-      else throw InputError("usage: optimal_lp_bench [SCENARIO] [--lp-dt S] [--method M] [--start-h H] [--hours H] [--penalty P] [--no-drop] [--log]");
+      else throw InputError("usage: optimal_lp_bench [SCENARIO] [--lp-dt S] [--method M] [--start-h H] [--hours H] [--penalty P] [--margin M] [--no-drop] [--log]");
     }
     Scenario scenario = resolve_scenario(fc.scenario, fc.scenario_base_dir);
     if (no_drop)

@@ -139,10 +139,9 @@ TEST(OptimalLp, TinyNetworksMatchABruteForceSearchOverRatePlans) {
   }
 }
 
-// The first `cells` cells of a corridor with their ramps, without capacity drop (the LP's CTM).
-Scenario head_without_drop(Scenario s, int cells) {
+// The first `cells` cells of a corridor with their ramps.
+Scenario head_of(Scenario s, int cells) {
   s.cells.resize(cells);
-  for (Cell& c : s.cells) c.capacity_drop = 0;
   std::vector<OnRamp> on;
   for (const OnRamp& r : s.on_ramps)
     if (r.cell < cells) on.push_back(r);
@@ -154,14 +153,38 @@ Scenario head_without_drop(Scenario s, int cells) {
   return s;
 }
 
-// The LP on its default step (16 s, cell groups) replayed open loop on the CTM of the first
-// bottleneck of the built-in corridor (cells 0-69, merge at 56) over 13:30-15:00, when it
-// congests without metering; the experts run on the same deterministic day.
-TEST(OptimalLp, ReplayMatchesTheLpAndBeatsTheExpertsOnI210eHead) {
+// The same without capacity drop (the LP's CTM).
+Scenario head_without_drop(Scenario s, int cells) {
+  s = head_of(std::move(s), cells);
+  for (Cell& c : s.cells) c.capacity_drop = 0;
+  return s;
+}
+
+// The deterministic day's 13:30-15:00, when the built-in corridor congests without metering.
+FreewayConfig peak_hour_and_a_half() {
   FreewayConfig c;
   c.demand_noise = 0;
   c.start_s = 13.5 * 3600;
   c.duration_s = 1.5 * 3600;
+  return c;
+}
+
+// NoRM, ALINEA and a fixed rate on the env's deterministic day have at least `replay_vht`.
+void expect_experts_no_better_than(Freeway& env, double replay_vht) {
+  const Config none = Config::from_string("{}");
+  for (const char* name : {"norm", "alinea", "fixed"}) {
+    auto other = make_controller(name, none, env);
+    const double vht = run_episode(env, *other, 0).metrics.vht();
+    std::printf("  %s %.1f veh.h\n", name, vht);
+    EXPECT_GE(vht, replay_vht) << name;
+  }
+}
+
+// The LP on its default step (16 s, cell groups) replayed open loop on the CTM of the first
+// bottleneck of the built-in corridor (cells 0-69, merge at 56) over 13:30-15:00, when it
+// congests without metering; the experts run on the same deterministic day.
+TEST(OptimalLp, ReplayMatchesTheLpAndBeatsTheExpertsOnI210eHead) {
+  const FreewayConfig c = peak_hour_and_a_half();
   Freeway env(c, head_without_drop(builtin_i210e(), 70));
   OptimalController optimal(env);
   const Replay r = replay(env, optimal);
@@ -169,23 +192,33 @@ TEST(OptimalLp, ReplayMatchesTheLpAndBeatsTheExpertsOnI210eHead) {
               "%.1f s)\n", r.lp_vht, r.replay_vht, 100 * r.gap(), optimal.plan().groups,
               optimal.plan().solve_s);
   EXPECT_LT(std::abs(r.gap()), 0.005);
-  const Config none = Config::from_string("{}");
-  for (const char* name : {"norm", "alinea", "fixed"}) {
-    auto other = make_controller(name, none, env);
-    const double vht = run_episode(env, *other, 0).metrics.vht();
-    std::printf("  %s %.1f veh.h\n", name, vht);
-    EXPECT_GE(vht, r.replay_vht) << name;
-  }
+  expect_experts_no_better_than(env, r.replay_vht);
+}
+
+// With its 8 % capacity drop, a plan at exactly capacity tips the replay into congestion; the
+// default headroom (2 % of capacity in groups with a drop) keeps it out, so the replay beats
+// the plan without headroom, and the experts still do no better than the replay.
+TEST(OptimalLp, WithACapacityDropTheHeadroomKeepsTheReplayAheadOfTheExperts) {
+  const FreewayConfig c = peak_hour_and_a_half();
+  Freeway env(c, head_of(builtin_i210e(), 70));
+  OptimalController headroom(env);
+  MeteringLpOptions none_left;
+  none_left.capacity_margin = 0;
+  OptimalController at_capacity(env, none_left);
+  const Replay r = replay(env, headroom), r0 = replay(env, at_capacity);
+  std::printf("i210e cells 0-69 with the drop: margin %.2f: LP %.1f, replay %.1f veh.h; margin 0: "
+              "LP %.1f, replay %.1f veh.h\n", MeteringLpOptions{}.capacity_margin, r.lp_vht,
+              r.replay_vht, r0.lp_vht, r0.replay_vht);
+  EXPECT_LT(r.replay_vht, r0.replay_vht);
+  EXPECT_GE(r.lp_vht, r0.lp_vht);  // less capacity: the LP's own value can only rise
+  expect_experts_no_better_than(env, r.replay_vht);
 }
 
 // The same on the imported BeATS 210E corridor (all of it, without its capacity drop).
 TEST(OptimalLp, ReplayMatchesTheLpOnImported210E) {
   const std::string xml = beats_dir() + "/210E_generated.xml";
   if (!std::ifstream(xml)) GTEST_SKIP() << "BeATS 210E_generated.xml not found (set LWRL_BEATS_DIR)";
-  FreewayConfig c;
-  c.demand_noise = 0;
-  c.start_s = 13.5 * 3600;
-  c.duration_s = 1.5 * 3600;
+  const FreewayConfig c = peak_hour_and_a_half();
   const Scenario full = import_beats(xml);
   Freeway env(c, head_without_drop(full, static_cast<int>(full.cells.size())));
   OptimalController optimal(env);

@@ -59,7 +59,7 @@ torch::Tensor means_by_hand(GaussianPolicy& src, const torch::Tensor& obs,
 
 TEST(Transfer, SharedHeadRunsTheSourceWeightsAtTheTargetRamps) {
   torch::manual_seed(3);
-  GaussianPolicy src(conv_config("shared"), testing::corridor_spec());
+  GaussianPolicy src(conv_config("shared"), lwrl::testing::corridor_spec());
   const EnvSpec dst = other_corridor();
   const torch::Tensor obs = torch::rand({5, 31, 3});
   const RunningMeanStd stats = stats_of(torch::rand({7, 93}) * 2 + 0.5);
@@ -75,7 +75,7 @@ TEST(Transfer, SharedHeadRunsTheSourceWeightsAtTheTargetRamps) {
 
 TEST(Transfer, MwrUsesTheReferenceHeadForEveryTargetRamp) {
   torch::manual_seed(4);
-  GaussianPolicy src(conv_config("mwr"), testing::corridor_spec());
+  GaussianPolicy src(conv_config("mwr"), lwrl::testing::corridor_spec());
   {
     torch::NoGradGuard g;  // trained-looking heads: every W_j away from W_0
     src->heads->mean_weight.add_(torch::randn_like(src->heads->mean_weight));
@@ -101,11 +101,11 @@ TEST(Transfer, MwrUsesTheReferenceHeadForEveryTargetRamp) {
 
 TEST(Transfer, TheSameLayoutWithTheSourceStatisticsReproducesTheSource) {
   torch::manual_seed(5);
-  GaussianPolicy src(conv_config("shared"), testing::corridor_spec());
+  GaussianPolicy src(conv_config("shared"), lwrl::testing::corridor_spec());
   src->update_normalizer(torch::rand({9, 20, 3}) * 3);
-  EXPECT_TRUE(same_layout(src->spec(), testing::corridor_spec()));
+  EXPECT_TRUE(same_layout(src->spec(), lwrl::testing::corridor_spec()));
   EXPECT_FALSE(same_layout(src->spec(), other_corridor()));
-  GaussianPolicy t = transfer_policy(src, testing::corridor_spec(), src->obs_stats());
+  GaussianPolicy t = transfer_policy(src, lwrl::testing::corridor_spec(), src->obs_stats());
   torch::NoGradGuard g;
   const torch::Tensor obs = torch::rand({3, 20, 3}) * 3;
   EXPECT_TRUE(torch::equal(t->dist(obs).mean, src->dist(obs).mean));
@@ -114,12 +114,12 @@ TEST(Transfer, TheSameLayoutWithTheSourceStatisticsReproducesTheSource) {
 TEST(Transfer, RefusesWhatCannotTransfer) {
   const EnvSpec dst = other_corridor();
   const RunningMeanStd stats(93);
-  GaussianPolicy indep(conv_config("independent"), testing::corridor_spec());
+  GaussianPolicy indep(conv_config("independent"), lwrl::testing::corridor_spec());
   EXPECT_THROW(transfer_policy(indep, dst, stats), InputError);
   PolicyConfig mlp;
-  GaussianPolicy m(mlp, testing::corridor_spec());
+  GaussianPolicy m(mlp, lwrl::testing::corridor_spec());
   EXPECT_THROW(transfer_policy(m, dst, stats), InputError);
-  GaussianPolicy ok(conv_config("shared"), testing::corridor_spec());
+  GaussianPolicy ok(conv_config("shared"), lwrl::testing::corridor_spec());
   EnvSpec two = dst;
   two.observation = Box::unbounded({31, 2});
   EXPECT_THROW(transfer_policy(ok, two, RunningMeanStd(62)), InputError);

@@ -49,6 +49,7 @@ struct LpSolution {
   double objective = 0;
   int iterations = 0;
   double seconds = 0;
+  bool cached = false;  // reused from the cache (lp_cache.hpp), not solved
 };
 
 struct LpSolveOptions {

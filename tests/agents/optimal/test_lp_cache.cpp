@@ -1,0 +1,81 @@
+// The LP cache: the same program twice is solved once and gives the same solution back; a
+// different program, a damaged file or LWRL_CACHE_DIR=off mean a fresh solve.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+
+#include <unistd.h>
+
+#include "agents/optimal/lp_cache.hpp"
+
+using namespace lwrl;
+namespace fs = std::filesystem;
+
+namespace {
+// min x + 2 y  s.t.  x + y >= 1,  0 <= x <= 0.7,  y >= 0   ->  x = 0.7, y = 0.3, objective 1.3.
+LinearProgram small_lp() {
+  LinearProgram lp;
+  const int x = lp.add_col(0, 0.7, 1), y = lp.add_col(0, LinearProgram::kInf, 2);
+  lp.add_row(1, LinearProgram::kInf, {{x, 1}, {y, 1}});
+  return lp;
+}
+
+struct TempCache {
+  fs::path dir = fs::temp_directory_path() / ("lwrl_lp_cache_test_" + std::to_string(::getpid()));
+  TempCache() {
+    fs::remove_all(dir);
+    ::setenv("LWRL_CACHE_DIR", dir.c_str(), 1);
+  }
+  ~TempCache() {
+    fs::remove_all(dir);
+    ::unsetenv("LWRL_CACHE_DIR");
+  }
+};
+}  // namespace
+
+TEST(LpCache, TheSameProgramIsSolvedOnceAndGivesTheSameSolution) {
+  TempCache cache;
+  const LinearProgram lp = small_lp();
+  const LpSolution a = solve_lp_cached(lp, "test");
+  EXPECT_FALSE(a.cached);
+  EXPECT_NEAR(a.objective, 1.3, 1e-9);
+  const LpSolution b = solve_lp_cached(lp, "test");
+  EXPECT_TRUE(b.cached);
+  EXPECT_EQ(b.x, a.x);
+  EXPECT_EQ(b.objective, a.objective);
+  // Another cost, another method: another program.
+  LinearProgram other = small_lp();
+  other.cost[1] = 3;
+  EXPECT_FALSE(solve_lp_cached(other, "test").cached);
+  EXPECT_NE(lp_hash(lp, {"dual"}), lp_hash(lp, {"barrier"}));
+  EXPECT_NE(lp_hash(lp, {}), lp_hash(other, {}));
+}
+
+TEST(LpCache, ADamagedFileIsSolvedAgainAndRewritten) {
+  TempCache cache;
+  const LinearProgram lp = small_lp();
+  solve_lp_cached(lp, "test");
+  const fs::path file = *fs::directory_iterator(cache.dir / "lp");
+  fs::resize_file(file, fs::file_size(file) - 3);
+  const LpSolution again = solve_lp_cached(lp, "test");
+  EXPECT_FALSE(again.cached);
+  EXPECT_NEAR(again.objective, 1.3, 1e-9);
+  EXPECT_TRUE(solve_lp_cached(lp, "test").cached);  // rewritten whole
+  {
+    std::fstream f(file, std::ios::in | std::ios::out | std::ios::binary);
+    f.seekp(static_cast<std::streamoff>(fs::file_size(file)) - 12);
+    f.put('\x7f');  // a changed byte inside the solution: the checksum catches it
+  }
+  EXPECT_FALSE(solve_lp_cached(lp, "test").cached);
+}
+
+TEST(LpCache, OffMeansNoFiles) {
+  ::setenv("LWRL_CACHE_DIR", "off", 1);
+  EXPECT_EQ(lp_cache_dir(), "");
+  const LinearProgram lp = small_lp();
+  EXPECT_FALSE(solve_lp_cached(lp, "test").cached);
+  EXPECT_FALSE(solve_lp_cached(lp, "test").cached);
+  ::unsetenv("LWRL_CACHE_DIR");
+}

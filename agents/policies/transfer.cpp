@@ -21,10 +21,12 @@ GaussianPolicy transfer_policy(GaussianPolicy& source, const EnvSpec& target,
                      "(shared and mwr heads transfer)");
   const auto& src_shape = source->spec().observation.shape;
   const auto& dst_shape = target.observation.shape;
-  if (dst_shape.size() != 2 || dst_shape[1] != src_shape[1])
-    throw InputError(what + ": the target observation " + target.observation.describe() +
-                     " does not have the source's " + std::to_string(src_shape[1]) +
-                     " features per cell");
+  if (dst_shape.size() != 2)
+    throw InputError(what + ": the target's observation " + target.observation.describe() +
+                     " is not [cells x features] (a conv policy meters a corridor)");
+  if (dst_shape[1] != src_shape[1])
+    throw InputError(what + ": the target has " + std::to_string(dst_shape[1]) +
+                     " features per cell, the source " + std::to_string(src_shape[1]));
   if (target_obs_stats.dim() != target.obs_size())
     throw InputError(what + ": observation statistics of size " +
                      std::to_string(target_obs_stats.dim()) + ", the target's observation has " +

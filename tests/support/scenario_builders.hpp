@@ -23,4 +23,18 @@ inline Profile constant_profile(double v) {
   return p;
 }
 
+// The first `cells` cells of a corridor with their ramps (a shorter corridor of the same road).
+inline Scenario corridor_head(Scenario s, int cells) {
+  s.cells.resize(cells);
+  std::vector<OnRamp> on;
+  for (const OnRamp& r : s.on_ramps)
+    if (r.cell < cells) on.push_back(r);
+  std::vector<OffRamp> off;
+  for (const OffRamp& r : s.off_ramps)
+    if (r.cell < cells) off.push_back(r);
+  s.on_ramps = on;
+  s.off_ramps = off;
+  return s;
+}
+
 }  // namespace lwrl::testing

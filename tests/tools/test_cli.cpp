@@ -13,7 +13,9 @@
 
 #include "core/checkpoint.hpp"
 #include "core/csv.hpp"
+#include "envs/scenario/builtin.hpp"
 #include "envs/scenario/yaml_io.hpp"
+#include "tests/support/scenario_builders.hpp"
 #include "tests/support/test_support.hpp"
 
 using namespace lwrl;
@@ -154,6 +156,38 @@ TEST(Cli, EvalOfAlineaWritesItsTraceAndTimeSpaceDiagram) {
   EXPECT_EQ(trace.rows.size(), 450u);  // 4 h of 32 s decisions
   const CsvTable ts = read_csv(dir.file("alinea_timespace.csv"));
   EXPECT_EQ(ts.header.size(), 168u);   // time + 167 cells
+}
+
+// A run trained on the built-in corridor, evaluated on a shorter one (its first 80 cells and
+// their ramps): the policy is transferred, and the eval writes one rate per metered ramp of the
+// new corridor at every decision.
+TEST(Cli, EvalOnAnotherCorridorTransfersTheRun) {
+  const lwrl::testing::ScratchDir dir("cli_transfer");
+  const Scenario head = lwrl::testing::corridor_head(builtin_i210e(), 80);
+  write_scenario_yaml(head, dir.file("head.yaml"));
+  const std::string exp = source("experiments/i210e/nomwr.yaml");
+  const Result t = lwrl_cmd("--log-level warn train " + exp +
+                            " --set train.iterations=1 --set train.batch_size=450"
+                            " --set train.num_envs=1 --set train.ranks=1 --set train.eval_every=0"
+                            " --no-eval --out " + dir.file("run"));
+  ASSERT_EQ(t.code, 0) << t.output;
+  const Result e = lwrl_cmd("eval " + dir.file("run") + " --env " + exp +
+                            " --set env.scenario=" + dir.file("head.yaml") +
+                            " --episodes 1 --out " + dir.file("eval"));
+  ASSERT_EQ(e.code, 0) << e.output;
+  EXPECT_NE(e.output.find("transferred to"), std::string::npos) << e.output;
+  const CsvTable trace = read_csv(dir.file("eval/i210e_nomwr_trace.csv"));
+  ASSERT_EQ(trace.rows.size(), 450u);
+  std::size_t rates = 0;
+  for (const auto& h : trace.header) rates += h.rfind("action_", 0) == 0;
+  std::size_t metered = 0;
+  for (const OnRamp& r : head.on_ramps) metered += r.metered;
+  EXPECT_EQ(rates, metered);
+  EXPECT_LT(metered, builtin_i210e().on_ramps.size());
+  // An MLP run does not transfer: exit 2 and why.
+  const Result m = lwrl_cmd("eval " + dir.file("run") + " --env " + kPendulum + " --episodes 1");
+  EXPECT_EQ(m.code, 2) << m.output;
+  EXPECT_NE(m.output.find("not [cells x features]"), std::string::npos) << m.output;
 }
 
 TEST(Cli, ImportWritesAScenarioThatLoads) {

@@ -139,23 +139,9 @@ TEST(OptimalLp, TinyNetworksMatchABruteForceSearchOverRatePlans) {
   }
 }
 
-// The first `cells` cells of a corridor with their ramps.
-Scenario head_of(Scenario s, int cells) {
-  s.cells.resize(cells);
-  std::vector<OnRamp> on;
-  for (const OnRamp& r : s.on_ramps)
-    if (r.cell < cells) on.push_back(r);
-  std::vector<OffRamp> off;
-  for (const OffRamp& r : s.off_ramps)
-    if (r.cell < cells) off.push_back(r);
-  s.on_ramps = on;
-  s.off_ramps = off;
-  return s;
-}
-
 // The same without capacity drop (the LP's CTM).
 Scenario head_without_drop(Scenario s, int cells) {
-  s = head_of(std::move(s), cells);
+  s = lwrl::testing::corridor_head(std::move(s), cells);
   for (Cell& c : s.cells) c.capacity_drop = 0;
   return s;
 }
@@ -200,7 +186,7 @@ TEST(OptimalLp, ReplayMatchesTheLpAndBeatsTheExpertsOnI210eHead) {
 // the plan without headroom, and the experts still do no better than the replay.
 TEST(OptimalLp, WithACapacityDropTheHeadroomKeepsTheReplayAheadOfTheExperts) {
   const FreewayConfig c = peak_hour_and_a_half();
-  Freeway env(c, head_of(builtin_i210e(), 70));
+  Freeway env(c, lwrl::testing::corridor_head(builtin_i210e(), 70));
   OptimalController headroom(env);
   MeteringLpOptions none_left;
   none_left.capacity_margin = 0;

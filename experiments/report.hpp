@@ -15,10 +15,11 @@ namespace lwrl {
 // Paper names: norm -> NoRM, alinea -> ALINEA, fixed -> Fixed.
 std::string display_label(const std::string& controller_name);
 
-// Expert controllers first (in eval.controllers order), then `learned` (label, controller).
+// Expert controllers first (in eval.controllers order), the Optimal row on freeway
+// experiments (unless `with_optimal` is false), then `learned` (label, controller).
 std::vector<Evaluation> evaluate_experiment(
     const Experiment& exp, const std::vector<std::pair<std::string, Controller*>>& learned,
-    int episodes);
+    int episodes, bool with_optimal = true);
 
 // Writes <dir>/<stem>.csv, <dir>/<stem>.md and the traces; returns the printed table.
 std::string write_report(const std::vector<Evaluation>& evals, const std::string& dir,

@@ -18,6 +18,7 @@ struct CompareArgs {
   std::string experiment, out;
   std::vector<std::string> runs, sets;
   int episodes = 0;
+  bool no_optimal = false;
 };
 
 int compare_cmd(const CompareArgs& a) {
@@ -40,7 +41,7 @@ int compare_cmd(const CompareArgs& a) {
     learned.push_back({label, owned.back().get()});
   }
   const int episodes = a.episodes > 0 ? a.episodes : exp.eval.episodes;
-  const auto evals = evaluate_experiment(exp, learned, episodes);
+  const auto evals = evaluate_experiment(exp, learned, episodes, !a.no_optimal);
   const std::string out = a.out.empty() ? "runs/" + exp.name + "/compare" : a.out;
   std::cout << write_report(evals, out, "compare") << std::flush;
   std::cout << "wrote " << out << "/compare.csv, compare.md and the traces (" << episodes
@@ -59,6 +60,8 @@ void add_compare(CLI::App& app, Action& run) {
   c->add_option("--episodes", a->episodes, "Evaluation seeds per approach (default eval.episodes)")
       ->check(CLI::PositiveNumber);
   c->add_option("--out", a->out, "Output folder (default runs/<name>/compare)");
+  c->add_flag("--no-optimal", a->no_optimal,
+              "Leave out the Optimal row (its LP can take minutes on a large corridor)");
   c->callback([a, &run] { run = [a] { return compare_cmd(*a); }; });
 }
 

@@ -48,12 +48,13 @@ std::unique_ptr<Controller> load_run_controller(const std::string& run_dir,
   if (!fs::exists(run.config()))
     throw InputError(run_dir + ": not a run directory (no config.yaml)");
   const Experiment source = Experiment::load(run.config());
+  const std::string name = label.empty() ? source.name : label;
   const auto src_env = source.env_factory();
   const auto dst_env = target.eval_env_factory();
   if (same_layout(src_env->spec(), dst_env->spec())) {
     if (!fs::exists(run.policy()))
       throw InputError(run_dir + ": no policy.pt in this run directory (run lwrl export first?)");
-    return std::make_unique<TorchScriptController>(run.policy(), dst_env->spec(), label);
+    return std::make_unique<TorchScriptController>(run.policy(), dst_env->spec(), name);
   }
   if (!fs::exists(run.checkpoint()))
     throw InputError(run_dir + ": no checkpoint.pt, which a transfer to another corridor needs");
@@ -61,10 +62,10 @@ std::unique_ptr<Controller> load_run_controller(const std::string& run_dir,
   policy_from_bytes(policy, Checkpoint::load(run.checkpoint()).at("policy"), run.checkpoint());
   const RunningMeanStd stats = norm_day_obs_stats(target.env_factory, target.seed);
   log().info("{}: trained on {} ({} cells, {} ramps), transferred to {} ({} cells, {} ramps)",
-             label, src_env->spec().name, src_env->spec().observation.shape[0],
+             name, src_env->spec().name, src_env->spec().observation.shape[0],
              src_env->spec().act_size(), dst_env->spec().name,
              dst_env->spec().observation.shape[0], dst_env->spec().act_size());
-  return std::make_unique<PolicyController>(transfer_policy(policy, dst_env->spec(), stats), label);
+  return std::make_unique<PolicyController>(transfer_policy(policy, dst_env->spec(), stats), name);
 }
 
 }  // namespace lwrl

@@ -13,6 +13,7 @@
 
 namespace lwrl {
 
+// `label` names the controller ("" : the run's experiment name).
 std::unique_ptr<Controller> load_run_controller(const std::string& run_dir,
                                                 const Experiment& target,
                                                 const std::string& label);

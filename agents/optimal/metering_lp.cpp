@@ -9,13 +9,12 @@
 // beta f, so the off-ramp also waits when the mainline cannot receive).
 #include "agents/optimal/metering_lp.hpp"
 
-#include "agents/optimal/lp_cache.hpp"
-
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <string>
 
+#include "agents/optimal/lp_cache.hpp"
 #include "core/error.hpp"
 #include "envs/ctm/ctm.hpp"
 
@@ -284,7 +283,8 @@ MeteringPlan plan_optimal_metering(const MeteringProblem& p, const MeteringLpOpt
   }
   const double build_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  const LpSolution sol = solve_lp_cached(lp, "optimal metering LP (scenario '" + s.name + "')", o.solver);
+  const LpSolution sol =
+      solve_lp_cached(lp, "optimal metering LP (scenario '" + s.name + "')", o.solver);
 
   MeteringPlan plan;
   plan.lp_dt_s = dt;

@@ -35,8 +35,8 @@ int eval(const EvalArgs& a) {
     c = load_expert(a.controller, exp);
     label = display_label(a.controller);
   } else if (!a.run_dir.empty()) {  // on another corridor the run's policy is transferred
-    label = Experiment::load(a.run_dir + "/config.yaml").name;
-    c = load_run_controller(a.run_dir, exp, label);
+    c = load_run_controller(a.run_dir, exp, "");  // labelled with the run's experiment name
+    label = c->name();
   } else {
     label = fs::path(a.policy).stem().string();
     c = load_policy(a.policy, exp, label);
@@ -60,7 +60,8 @@ void add_eval(CLI::App& app, Action& run) {
   c->add_option("--policy", a->policy, "A TorchScript policy.pt")->check(CLI::ExistingFile);
   c->add_option("--controller", a->controller, "An expert controller")
       ->check(CLI::IsMember({"norm", "alinea", "fixed", "optimal"}));
-  c->add_option("--env", a->env, "Experiment YAML giving the env (default RUN_DIR/config.yaml; another corridor: "
+  c->add_option("--env", a->env,
+                 "Experiment YAML giving the env (default RUN_DIR/config.yaml; another corridor: "
                  "the run's policy is transferred)")
       ->check(CLI::ExistingFile);
   c->add_option("--set", a->sets, "Override a key of the experiment (repeatable)");

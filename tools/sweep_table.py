@@ -1,12 +1,28 @@
 #!/usr/bin/env python3
 """One Markdown row per `lwrl sweep` folder: the VHT and the VHT change against NoRM over the
 seeds (mean +- 95 % t-interval of the per-seed means, from seeds.md), each seed's share of
-ALINEA's gain, and how many seeds beat ALINEA (compare.csv).
+ALINEA's gain and its mean +- 95 % t-interval over the seeds, and how many seeds beat ALINEA
+(compare.csv).
    /usr/bin/python3 tools/sweep_table.py LABEL=runs/SWEEP_DIR/sweep ..."""
-import csv, re, sys
+import csv, math, re, sys
 
-print('| configuration | VHT over the seeds (veh.h) | VHT change vs NoRM | share of ALINEA\'s gain, per seed | seeds below ALINEA |')
-print('|---|---|---|---|---|')
+# Two-sided 95 % quantiles of Student's t for 1..10 degrees of freedom.
+T95 = [12.706, 4.303, 3.182, 2.776, 2.571, 2.447, 2.365, 2.306, 2.262, 2.228]
+
+
+def interval(xs):
+    n = len(xs)
+    mean = sum(xs) / n
+    if n < 2:
+        return mean, float('nan')
+    sd = math.sqrt(sum((x - mean) ** 2 for x in xs) / (n - 1))
+    t = T95[n - 2] if n - 2 < len(T95) else 1.96
+    return mean, t * sd / math.sqrt(n)
+
+
+print('| configuration | VHT over the seeds (veh.h) | VHT change vs NoRM | share of ALINEA\'s gain, '
+      'per seed | share of ALINEA\'s gain over the seeds | seeds below ALINEA |')
+print('|---|---|---|---|---|---|')
 for arg in sys.argv[1:]:
     label, folder = arg.split('=', 1)
     text = open(folder + '/seeds.md').read()
@@ -15,7 +31,10 @@ for arg in sys.argv[1:]:
     rows = list(csv.DictReader(open(folder + '/compare.csv')))
     alinea = next(float(r['vht_mean']) for r in rows if r['approach'] == 'ALINEA')
     seeds = [r for r in rows if re.search(r' s\d+$', r['approach'])]
-    shares = ', '.join(f"{100 * float(r['share_of_alinea_vht']):.0f} %" for r in seeds)
+    share = [100 * float(r['share_of_alinea_vht']) for r in seeds]
+    mean, half = interval(share)
     below = sum(float(r['vht_mean']) < alinea for r in seeds)
-    print(f'| {label} | {float(vht[1]):.0f} +- {float(vht[2]):.0f} | {float(chg[1]):.2f} +- {float(chg[2]):.2f} % '
-          f'| {shares} | {below} of {len(seeds)} |')
+    print(f'| {label} | {float(vht[1]):.0f} +- {float(vht[2]):.0f} '
+          f'| {float(chg[1]):.2f} +- {float(chg[2]):.2f} % '
+          f'| {", ".join(f"{s:.0f} %" for s in share)} | {mean:.0f} +- {half:.0f} % '
+          f'| {below} of {len(seeds)} |')

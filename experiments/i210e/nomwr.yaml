@@ -14,7 +14,7 @@ policy:
   channels: [16, 16, 8]
   kernels: [5, 5, 5]
   heads: shared
-  init_mean: 1.0        # start from the maximum rate (no metering)
+  init_mean: 0.5        # start inside the rate box (3/4 of the way up): see README, "Robust over seeds"
   init_log_std: -1.0
 baseline:
   type: value_net

@@ -66,7 +66,7 @@ TEST(SectionReaders, ConvPolicyValueBaselineAndNoisyEvaluationOnTheI210File) {
   EXPECT_EQ(x.policy.channels, (std::vector<int>{16, 16, 8}));
   EXPECT_EQ(x.policy.kernels, (std::vector<int>{5, 5, 5}));
   EXPECT_EQ(x.policy.heads, "mwr");
-  EXPECT_EQ(x.policy.init_mean, 1.0);
+  EXPECT_EQ(x.policy.init_mean, 0.5);
   EXPECT_EQ(x.policy.init_log_std, -1.0);
   EXPECT_FALSE(x.policy.per_ramp_log_std);
   EXPECT_EQ(x.baseline.type, "value_net");

@@ -33,4 +33,11 @@ std::unique_ptr<Controller> make_optimal_controller(const Env&) {
 }
 #endif
 
+OptimalInAdvance::OptimalInAdvance(const EnvFactory& make_env) : env_(make_env()) {
+  const Env* env = env_.get();
+  plan_ = std::async(std::launch::async, [env] { return make_optimal_controller(*env); });
+}
+
+std::unique_ptr<Controller> OptimalInAdvance::take() { return plan_.get(); }
+
 }  // namespace lwrl

@@ -19,7 +19,7 @@ std::string display_label(const std::string& name) {
 
 std::vector<Evaluation> evaluate_experiment(
     const Experiment& exp, const std::vector<std::pair<std::string, Controller*>>& learned,
-    int episodes, bool with_optimal) {
+    int episodes, bool with_optimal, OptimalInAdvance* planned) {
   std::vector<Evaluation> evals;
   const auto env = exp.eval_env_factory();
   for (const auto& name : exp.eval.controllers) {
@@ -30,7 +30,7 @@ std::vector<Evaluation> evaluate_experiment(
   }
   if (exp.env_type == "freeway" && with_optimal) {  // the yardstick: the noise-free day's plan
     if (optimal_available()) {
-      auto c = make_optimal_controller(*env);
+      auto c = planned ? planned->take() : make_optimal_controller(*env);
       evals.push_back(evaluate(exp.eval_env_factory, *c, episodes, exp.eval.seed));
       evals.back().label = display_label("optimal");
       log().info("evaluated Optimal over {} episodes", episodes);

@@ -44,6 +44,9 @@ LpSolution solve_lp(const LinearProgram& lp, const std::string& what,
     throw InputError(what + ": LP method must be dual, primal or barrier, got '" +
                      options.method + "'");
   solve.setPresolveType(ClpSolve::presolveOn);
+  // No SIGINT handler of CLP's: it would replace lwrl's (Ctrl-C writes a checkpoint) while the
+  // Optimal row's LP is solved beside training (ClpSolve special option 2: interrupt handling).
+  solve.setSpecialOption(2, 1);
   model.initialSolve(solve);
   if (model.isProvenPrimalInfeasible())
     throw InputError(what + ": the linear program is infeasible (no plan keeps every constraint, "

@@ -17,7 +17,8 @@ extern "C" void on_signal(int) { g_stop = true; }
 
 // One rank's part (every rank of `comm` calls it).
 bool train_rank(const Experiment& exp, const RunDir& run, bool resume, dist::Communicator& comm,
-                const std::string& ranks_are, std::unique_ptr<Trainer>* trained) {
+                const std::string& ranks_are, std::unique_ptr<Trainer>* trained,
+                const std::function<void()>& started) {
   const bool root = comm.is_root();
   if (root) {
     std::filesystem::create_directories(run.path);
@@ -25,6 +26,7 @@ bool train_rank(const Experiment& exp, const RunDir& run, bool resume, dist::Com
     log().info("training {} ({}, {} on {}) seed {} -> {}{}", exp.name, exp.file, exp.algo.name,
                exp.env_type, exp.seed, run.path,
                comm.distributed() ? " on " + std::to_string(comm.size()) + " " + ranks_are : "");
+    if (started) started();
   }
   if (comm.distributed()) comm.barrier();  // nobody logs while rank 0 adds the log file
   auto trainer = std::make_unique<Trainer>(exp, run, resume, comm);
@@ -54,9 +56,9 @@ bool train_rank(const Experiment& exp, const RunDir& run, bool resume, dist::Com
 }  // namespace
 
 bool train_run(const Experiment& exp, const RunDir& run, bool resume, dist::Communicator& comm,
-               std::unique_ptr<Trainer>* trained) {
+               std::unique_ptr<Trainer>* trained, const std::function<void()>& started) {
   if (comm.distributed() || exp.train.ranks <= 1)
-    return train_rank(exp, run, resume, comm, "MPI ranks", trained);
+    return train_rank(exp, run, resume, comm, "MPI ranks", trained, started);
   // train.ranks threads of this process, side by side: the collectives of MPI ranks, so the
   // numbers are those of `mpirun -np R` (docs/architecture.md).
   bool finished = false;
@@ -64,7 +66,8 @@ bool train_run(const Experiment& exp, const RunDir& run, bool resume, dist::Comm
       exp.train.ranks,
       [&](dist::Communicator& rank_comm) {
         std::unique_ptr<Trainer> mine;
-        const bool done = train_rank(exp, run, resume, rank_comm, "rank threads", &mine);
+        const bool done =
+            train_rank(exp, run, resume, rank_comm, "rank threads", &mine, started);
         if (rank_comm.is_root()) {
           finished = done;
           if (trained) *trained = std::move(mine);

@@ -78,13 +78,16 @@ TEST(Cli, HelpListsTheCommands) {
 }
 
 namespace {
-// Starts a pendulum training in the background; returns its pid once 4 rows are written.
-pid_t start_training(const std::string& sets, const std::string& out) {
+// Starts a training (pendulum unless told) in the background; returns its pid once `rows` rows
+// are written. `env` prefixes the command (environment variables).
+pid_t start_training(const std::string& sets, const std::string& out,
+                     const std::string& exp = kPendulum, std::size_t rows = 4,
+                     const std::string& env = "") {
   const pid_t pid = ::fork();
   if (pid < 0) return pid;
   if (pid == 0) {
     ::execl("/bin/sh", "sh", "-c",
-            (std::string("exec ") + LWRL_BINARY + " --log-level warn train " + kPendulum + sets +
+            ("exec " + env + " " + LWRL_BINARY + " --log-level warn train " + exp + sets +
              " >/dev/null 2>&1").c_str(),
             static_cast<char*>(nullptr));
     ::_exit(127);
@@ -92,14 +95,22 @@ pid_t start_training(const std::string& sets, const std::string& out) {
   const auto start = std::chrono::steady_clock::now();
   while (std::chrono::steady_clock::now() - start < std::chrono::seconds(60)) {
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
-    std::size_t rows = 0;
+    std::size_t written = 0;
     try {
-      if (fs::exists(out + "/progress.csv")) rows = read_csv(out + "/progress.csv").rows.size();
+      if (fs::exists(out + "/progress.csv")) written = read_csv(out + "/progress.csv").rows.size();
     } catch (const InputError&) {  // a row being written
     }
-    if (rows >= 4) break;
+    if (written >= rows) break;
   }
   return pid;
+}
+
+// The checkpoint of a stopped run is that of its last progress.csv row.
+void expect_checkpoint_of_last_row(const std::string& out) {
+  const Checkpoint c = Checkpoint::load(out + "/checkpoint.pt");
+  const std::size_t rows = read_csv(out + "/progress.csv").rows.size();
+  EXPECT_NE(c.at("meta").find("iteration: " + std::to_string(rows)), std::string::npos)
+      << "the checkpoint is not that of the last row";
 }
 
 const std::string kShortRun =
@@ -117,10 +128,38 @@ TEST(Cli, CtrlCWritesACheckpointAndExitsCleanly) {
   ::waitpid(pid, &status, 0);
   ASSERT_TRUE(WIFEXITED(status)) << "SIGINT did not end the run cleanly";
   EXPECT_EQ(WEXITSTATUS(status), 130);
-  const Checkpoint c = Checkpoint::load(out + "/checkpoint.pt");
-  const std::size_t rows = read_csv(out + "/progress.csv").rows.size();
-  EXPECT_NE(c.at("meta").find("iteration: " + std::to_string(rows)), std::string::npos)
-      << "the checkpoint is not that of the last row";
+  expect_checkpoint_of_last_row(out);
+}
+
+// On a freeway experiment `lwrl train` solves the Optimal row's LP (about a minute on I-210,
+// cache off) on a thread beside the first iterations. Ctrl-C then still stops the training: the
+// LP solver must not take SIGINT for itself. The run waits for the LP, then exits with 130
+// long before its 400 iterations would end (several minutes).
+TEST(Cli, CtrlCWhileTheOptimalPlanIsSolvedStopsTheTraining) {
+  const lwrl::testing::ScratchDir dir("cli_sigint_lp");
+  const std::string out = dir.file("run");
+  const std::string sets =
+      " --set train.iterations=400 --set train.batch_size=450 --set train.num_envs=1"
+      " --set train.ranks=1 --set train.eval_every=0 --out " + out;
+  const pid_t pid = start_training(sets, out, source("experiments/i210e/nomwr.yaml"), 3,
+                                   "env LWRL_CACHE_DIR=off");
+  ASSERT_GT(pid, 0);
+  ::kill(pid, SIGINT);
+  int status = 0;
+  const auto start = std::chrono::steady_clock::now();
+  pid_t done = 0;
+  while ((done = ::waitpid(pid, &status, WNOHANG)) == 0 &&
+         std::chrono::steady_clock::now() - start < std::chrono::seconds(150))
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  if (done == 0) {
+    ::kill(pid, SIGKILL);
+    ::waitpid(pid, &status, 0);
+    FAIL() << "SIGINT did not stop the training within 150 s";
+  }
+  ASSERT_TRUE(WIFEXITED(status)) << "SIGINT did not end the run cleanly";
+  EXPECT_EQ(WEXITSTATUS(status), 130);
+  EXPECT_LT(read_csv(out + "/progress.csv").rows.size(), 400u);
+  expect_checkpoint_of_last_row(out);
 }
 
 TEST(Cli, KillNineAtAnyMomentThenResumeFinishes) {

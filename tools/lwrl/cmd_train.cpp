@@ -5,7 +5,6 @@
 #include <memory>
 
 #include "core/log.hpp"
-
 #include "experiments/policy_controller.hpp"
 #include "experiments/report.hpp"
 #include "tools/lwrl/commands.hpp"
@@ -44,7 +43,8 @@ int train(const TrainArgs& a) {
   if (a.no_eval || !comm.is_root()) return 0;
   PolicyController learned(trainer->policy(), exp.name);
   const int episodes = a.eval_episodes > 0 ? a.eval_episodes : exp.eval.episodes;
-  const auto evals = evaluate_experiment(exp, {{exp.name, &learned}}, episodes, true, optimal.get());
+  const auto evals =
+      evaluate_experiment(exp, {{exp.name, &learned}}, episodes, true, optimal.get());
   std::cout << write_report(evals, run.path, "eval") << std::flush;
   return 0;
 }

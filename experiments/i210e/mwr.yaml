@@ -25,7 +25,7 @@ algo:
   name: ppo_clip        # (TRPO's line search accepted only tiny steps on this task: see README)
   discount: 0.99
   gae_lambda: 0.95
-  learning_rate: 0.0006
+  learning_rate: 0.0012  # twice nomwr.yaml's: every seed below ALINEA within 60 iterations (README)
   epochs: 10
   minibatches: 32
   clip_range: 0.2

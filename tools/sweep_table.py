@@ -20,21 +20,38 @@ def interval(xs):
     return mean, t * sd / math.sqrt(n)
 
 
-print('| configuration | VHT over the seeds (veh.h) | VHT change vs NoRM | share of ALINEA\'s gain, '
-      'per seed | share of ALINEA\'s gain over the seeds | seeds below ALINEA |')
-print('|---|---|---|---|---|---|')
+def fail(message):
+    print(f'sweep_table.py: {message}', file=sys.stderr)
+    sys.exit(2)
+
+
+if len(sys.argv) < 2 or sys.argv[1] in ('-h', '--help'):
+    print(__doc__.strip())
+    sys.exit(0 if len(sys.argv) > 1 else 2)
+
+table = ['| configuration | VHT over the seeds (veh.h) | VHT change vs NoRM | share of ALINEA\'s '
+         'gain, per seed | share of ALINEA\'s gain over the seeds | seeds below ALINEA |',
+         '|---|---|---|---|---|---|']
 for arg in sys.argv[1:]:
-    label, folder = arg.split('=', 1)
-    text = open(folder + '/seeds.md').read()
+    label, _, folder = arg.partition('=')
+    if not label or not folder:
+        fail(f"'{arg}': expected LABEL=runs/SWEEP_DIR/sweep")
+    try:
+        text = open(folder + '/seeds.md').read()
+        rows = list(csv.DictReader(open(folder + '/compare.csv')))
+    except OSError as e:
+        fail(f'{folder}: not the sweep folder of an `lwrl sweep` ({e})')
     vht = re.search(r'VHT ([-\d.]+) \+- ([\d.]+) veh.h', text)
     chg = re.search(r'change vs NoRM ([-\d.]+) \+- ([\d.]+) %', text)
-    rows = list(csv.DictReader(open(folder + '/compare.csv')))
-    alinea = next(float(r['vht_mean']) for r in rows if r['approach'] == 'ALINEA')
+    alinea = next((float(r['vht_mean']) for r in rows if r['approach'] == 'ALINEA'), None)
+    if not vht or not chg or alinea is None:
+        fail(f'{folder}: seeds.md has no VHT over the seeds or compare.csv no ALINEA row')
     seeds = [r for r in rows if re.search(r' s\d+$', r['approach'])]
     share = [100 * float(r['share_of_alinea_vht']) for r in seeds]
     mean, half = interval(share)
     below = sum(float(r['vht_mean']) < alinea for r in seeds)
-    print(f'| {label} | {float(vht[1]):.0f} +- {float(vht[2]):.0f} '
-          f'| {float(chg[1]):.2f} +- {float(chg[2]):.2f} % '
-          f'| {", ".join(f"{s:.0f} %" for s in share)} | {mean:.0f} +- {half:.0f} % '
-          f'| {below} of {len(seeds)} |')
+    table.append(f'| {label} | {float(vht[1]):.0f} +- {float(vht[2]):.0f} '
+                 f'| {float(chg[1]):.2f} +- {float(chg[2]):.2f} % '
+                 f'| {", ".join(f"{s:.0f} %" for s in share)} | {mean:.0f} +- {half:.0f} % '
+                 f'| {below} of {len(seeds)} |')
+print('\n'.join(table))

@@ -10,3 +10,7 @@ add_dependencies(test_cli lwrl)
 # tools/run.sh end to end (configure, build the lwrl target, train one iteration).
 add_test(NAME test_run_sh COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_run_sh.sh ${CMAKE_BINARY_DIR})
 set_tests_properties(test_run_sh PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE)
+
+# tools/curve_table.py and tools/sweep_table.py on synthetic runs (hand-computed rows).
+add_test(NAME test_tables COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_tables.py)
+set_tests_properties(test_tables PROPERTIES TIMEOUT 120 ENVIRONMENT "LWRL_SOURCE_DIR=${PROJECT_SOURCE_DIR}")

@@ -1,0 +1,92 @@
+#!/usr/bin/python3
+"""Tests of the README's table helpers, run as a user runs them (a subprocess):
+tools/curve_table.py on a synthetic progress.csv (the rows every 10 iterations, values rounded)
+and tools/sweep_table.py on a synthetic sweep folder (the share of ALINEA's gain and its 95 %
+t-interval over the seeds, hand-computed); bad arguments exit 2 with a message and no table."""
+
+import os
+import subprocess
+import sys
+import tempfile
+import unittest
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+SOURCE_DIR = os.environ.get("LWRL_SOURCE_DIR") or os.path.normpath(os.path.join(HERE, "..", ".."))
+
+
+def run(script, *args):
+    p = subprocess.run([sys.executable, os.path.join(SOURCE_DIR, "tools", script), *args],
+                       capture_output=True, text=True, timeout=60)
+    return p.returncode, p.stdout, p.stderr
+
+
+class CurveTable(unittest.TestCase):
+    def setUp(self):
+        self.dir = tempfile.TemporaryDirectory()
+        self.csv = os.path.join(self.dir.name, "progress.csv")
+        with open(self.csv, "w") as f:
+            f.write("Iteration,VHT,EvalVHT\n")
+            for i in range(20):  # EvalVHT every 5th iteration, as `lwrl train` logs it
+                f.write(f"{i},{1000 + i + 0.4},{f'{2000 + i + 0.6}' if (i + 1) % 5 == 0 else ''}\n")
+
+    def tearDown(self):
+        self.dir.cleanup()
+
+    def test_rows_every_ten_iterations(self):
+        rc, out, err = run("curve_table.py", f"A={self.csv}")
+        self.assertEqual(rc, 0, err)
+        lines = out.strip().splitlines()
+        self.assertEqual(lines[0], "| iteration | A EvalVHT | A VHT |")
+        # iteration 10 is row 9: EvalVHT 2009.6 -> 2010, VHT 1009.4 -> 1009
+        self.assertEqual(lines[2:], ["| 10 | 2010 | 1009 |", "| 20 | 2020 | 1019 |"])
+
+    def test_eval_only(self):
+        rc, out, _ = run("curve_table.py", "--eval-only", f"A={self.csv}", f"B={self.csv}")
+        self.assertEqual(rc, 0)
+        self.assertIn("| 20 | 2020 | 2020 |", out)
+
+    def test_bad_arguments_exit_2(self):
+        for args in (["A"], ["A=" + os.path.join(self.dir.name, "missing.csv")], []):
+            rc, out, err = run("curve_table.py", *args)
+            self.assertEqual(rc, 2, args)
+            self.assertNotIn("| iteration |", out)
+        self.assertIn("missing.csv", run("curve_table.py", "A=/nonexistent/missing.csv")[2])
+
+
+class SweepTable(unittest.TestCase):
+    def setUp(self):
+        self.dir = tempfile.TemporaryDirectory()
+        self.sweep = os.path.join(self.dir.name, "sweep")
+        os.makedirs(self.sweep)
+        with open(os.path.join(self.sweep, "seeds.md"), "w") as f:
+            f.write("over 4 seeds (95 % t-interval of the per-seed means): return 1 +- 2, "
+                    "VHT 15743.1 +- 113.58 veh.h, change vs NoRM -7.32101 +- 0.668641 %\n")
+        rows = [("NoRM", 17000, 0.0), ("ALINEA", 16000, 1.0), ("exp s0", 16000, 1.0),
+                ("exp s1", 15800, 1.2), ("exp s2", 16200, 0.8), ("exp s3", 15600, 1.4)]
+        with open(os.path.join(self.sweep, "compare.csv"), "w") as f:
+            f.write("approach,vht_mean,share_of_alinea_vht\n")
+            f.writelines(f"{a},{v},{s}\n" for a, v, s in rows)
+
+    def tearDown(self):
+        self.dir.cleanup()
+
+    def test_share_interval_and_seeds_below_alinea(self):
+        rc, out, err = run("sweep_table.py", f"MWR={self.sweep}")
+        self.assertEqual(rc, 0, err)
+        # shares 100, 120, 80, 140 %: mean 110, sd sqrt(2000 / 3) = 25.82,
+        # half-width t(0.975, 3) sd / sqrt(4) = 3.182 * 25.82 / 2 = 41.1; below 16000: s1, s3
+        self.assertEqual(out.strip().splitlines()[-1],
+                         "| MWR | 15743 +- 114 | -7.32 +- 0.67 % | 100 %, 120 %, 80 %, 140 % "
+                         "| 110 +- 41 % | 2 of 4 |")
+
+    def test_bad_arguments_exit_2(self):
+        for args in (["MWR"], [f"MWR={self.dir.name}"], [f"MWR={self.sweep}", "X=/nonexistent"], []):
+            rc, out, err = run("sweep_table.py", *args)
+            self.assertEqual(rc, 2, args)
+            self.assertNotIn("| configuration |", out)
+            if args:
+                self.assertIn("sweep_table.py:", err)
+
+
+if __name__ == "__main__":
+    unittest.main()

@@ -6,8 +6,12 @@ ALINEA's gain and its mean +- 95 % t-interval over the seeds, and how many seeds
    /usr/bin/python3 tools/sweep_table.py LABEL=runs/SWEEP_DIR/sweep ..."""
 import csv, math, re, sys
 
-# Two-sided 95 % quantiles of Student's t for 1..10 degrees of freedom.
-T95 = [12.706, 4.303, 3.182, 2.776, 2.571, 2.447, 2.365, 2.306, 2.262, 2.228]
+# Two-sided 95 % quantiles of Student's t for 1..30 degrees of freedom, then the normal 1.96:
+# the table of lwrl's own intervals (experiments/evaluation.cpp), so that this column and the
+# VHT column read from seeds.md use the same quantiles for any number of seeds.
+T95 = [12.706, 4.303, 3.182, 2.776, 2.571, 2.447, 2.365, 2.306, 2.262, 2.228,
+       2.201, 2.179, 2.160, 2.145, 2.131, 2.120, 2.110, 2.101, 2.093, 2.086,
+       2.080, 2.074, 2.069, 2.064, 2.060, 2.056, 2.052, 2.048, 2.045, 2.042]
 
 
 def interval(xs):
@@ -47,6 +51,8 @@ for arg in sys.argv[1:]:
     if not vht or not chg or alinea is None:
         fail(f'{folder}: seeds.md has no VHT over the seeds or compare.csv no ALINEA row')
     seeds = [r for r in rows if re.search(r' s\d+$', r['approach'])]
+    if not seeds:
+        fail(f'{folder}: compare.csv has no per-seed rows (approaches ending in " s<seed>")')
     share = [100 * float(r['share_of_alinea_vht']) for r in seeds]
     mean, half = interval(share)
     below = sum(float(r['vht_mean']) < alinea for r in seeds)

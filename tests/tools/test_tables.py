@@ -46,11 +46,13 @@ class CurveTable(unittest.TestCase):
         self.assertIn("| 20 | 2020 | 2020 |", out)
 
     def test_bad_arguments_exit_2(self):
-        for args in (["A"], ["A=" + os.path.join(self.dir.name, "missing.csv")], []):
+        for args in ([], ["A"], ["A=" + os.path.join(self.dir.name, "missing.csv")]):
             rc, out, err = run("curve_table.py", *args)
             self.assertEqual(rc, 2, args)
             self.assertNotIn("| iteration |", out)
-        self.assertIn("missing.csv", run("curve_table.py", "A=/nonexistent/missing.csv")[2])
+            if args:
+                self.assertIn("curve_table.py:", err)
+        self.assertIn("missing.csv", err)
 
 
 class SweepTable(unittest.TestCase):
@@ -78,6 +80,20 @@ class SweepTable(unittest.TestCase):
         self.assertEqual(out.strip().splitlines()[-1],
                          "| MWR | 15743 +- 114 | -7.32 +- 0.67 % | 100 %, 120 %, 80 %, 140 % "
                          "| 110 +- 41 % | 2 of 4 |")
+
+    def test_more_than_eleven_seeds_use_their_own_t_quantile(self):
+        # 13 seeds: shares 326 % (6 seeds, VHT 15500), -106 % (6 seeds, VHT 17000), 110 %
+        # (VHT 15900): mean 110, sd 216 (6 * 216^2 * 2 / 12), half-width t(0.975, 12) 216 /
+        # sqrt(13) = 2.179 * 59.91 = 130.5 -> 131 (t for 11 or 13 dof gives 132 or 129, 1.96 117)
+        rows = [("NoRM", 17000, 0.0), ("ALINEA", 16000, 1.0)]
+        rows += [(f"exp s{k}", 15500, 3.26) for k in range(6)]
+        rows += [(f"exp s{k}", 17000, -1.06) for k in range(6, 12)] + [("exp s12", 15900, 1.10)]
+        with open(os.path.join(self.sweep, "compare.csv"), "w") as f:
+            f.write("approach,vht_mean,share_of_alinea_vht\n")
+            f.writelines(f"{a},{v},{s}\n" for a, v, s in rows)
+        rc, out, err = run("sweep_table.py", f"MWR={self.sweep}")
+        self.assertEqual(rc, 0, err)
+        self.assertTrue(out.strip().endswith("| 110 +- 131 % | 7 of 13 |"), out)
 
     def test_bad_arguments_exit_2(self):
         for args in (["MWR"], [f"MWR={self.dir.name}"], [f"MWR={self.sweep}", "X=/nonexistent"], []):

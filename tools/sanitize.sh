@@ -19,7 +19,7 @@ TESTS=(
   test_advantage test_running_mean_std test_vec_env test_config test_checkpoint test_csv
   test_fundamental_diagram test_riemann test_godunov
   test_bay_bridge test_painter test_pendulum
-  test_scenario_yaml test_beats_import test_beats_layouts test_resolve
+  test_scenario_yaml test_beats_import test_beats_layouts test_resolve test_generator
   test_ctm test_ctm_inputs test_split_solver test_freeway test_controllers
   test_malformed_inputs test_env_conformance test_communicator
 )

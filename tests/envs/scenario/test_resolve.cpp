@@ -51,7 +51,7 @@ TEST(ResolveScenario, UnknownNameIsAnInputError) {
     ADD_FAILURE() << "no error";
   } catch (const InputError& e) {
     EXPECT_EQ(std::string(e.what()),
-              "scenario \"i210w\": expected the built-in name i210e, a .yaml/.yml scenario file "
-              "or a BeATS .xml file");
+              "scenario \"i210w\": expected the built-in name i210e, generated:<seed>, a "
+              ".yaml/.yml scenario file or a BeATS .xml file");
   }
 }

@@ -261,8 +261,8 @@ Scenario generate_corridor(uint64_t seed, const GeneratorOptions& o) {
   for (OnRamp& r : s.on_ramps) r.demand_vph = shape();
 
   // Levels: ramps at ramp_use x capacity and the mainline at 0.6-1 x max_mainline_use x the
-  // capacity of its first cells (before the first merge), then every level not at its cap scaled
-  // until the peak load is the drawn one (caps: max_ramp_use, max_mainline_use).
+  // capacity of its first cells (before the first merge), then every level times one factor f
+  // (each at most its cap: max_ramp_use, max_mainline_use) so that the peak load is the drawn one.
   const LoadModel m = load_model(s, step_midpoints(s.mainline_demand_vph));
   const int R = static_cast<int>(s.on_ramps.size());
   std::vector<double> level(1 + R), cap(1 + R);

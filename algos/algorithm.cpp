@@ -14,7 +14,7 @@ UpdateData update_data(const Batch& batch, const Shard& shard, uint64_t seed) {
   UpdateData d;
   d.obs = batch.obs;
   d.actions = batch.actions;
-  d.old_dist = {batch.means, batch.log_stds};
+  d.old_dist = {batch.means, batch.log_stds, batch.masks};
   d.old_log_probs = batch.log_probs;
   d.shard = shard;
   d.seed = seed;
@@ -30,8 +30,11 @@ torch::Tensor surrogate_loss(GaussianPolicy& policy, const GaussianDist& dist,
          distribution_terms(dist, cfg, s, s.global_rows);
 }
 
-torch::Tensor mean_bound_penalty(const torch::Tensor& mean, double bound) {
-  return torch::relu(mean.abs() - bound).square().mean(-1);
+torch::Tensor mean_bound_penalty(const torch::Tensor& mean, double bound,
+                                 const torch::Tensor& mask) {
+  const torch::Tensor p = torch::relu(mean.abs() - bound).square();
+  if (!mask.defined()) return p.mean(-1);
+  return (p * mask).sum(-1) / mask.sum(-1).clamp_min(1.0);
 }
 
 torch::Tensor distribution_terms(const GaussianDist& dist, const AlgoConfig& cfg,
@@ -40,7 +43,8 @@ torch::Tensor distribution_terms(const GaussianDist& dist, const AlgoConfig& cfg
   if (cfg.entropy_coef > 0)
     t = t - cfg.entropy_coef * shard.mean(GaussianPolicyImpl::entropy(dist), count);
   if (cfg.mean_bound_coef > 0)
-    t = t + cfg.mean_bound_coef * shard.mean(mean_bound_penalty(dist.mean, cfg.mean_bound), count);
+    t = t + cfg.mean_bound_coef *
+                shard.mean(mean_bound_penalty(dist.mean, cfg.mean_bound, dist.mask), count);
   return t;
 }
 

@@ -63,8 +63,9 @@ torch::Tensor surrogate_loss(GaussianPolicy& policy, const GaussianDist& dist,
 // draw applies the same action and carries no gradient (rl_games' "bounds loss").
 torch::Tensor distribution_terms(const GaussianDist& dist, const AlgoConfig& cfg,
                                  const Shard& shard, int64_t count);
-// Per row: mean_j max(0, |mu_j| - bound)^2.
-torch::Tensor mean_bound_penalty(const torch::Tensor& mean, double bound);
+// Per row: mean_j max(0, |mu_j| - bound)^2, over the acting elements when `mask` is given.
+torch::Tensor mean_bound_penalty(const torch::Tensor& mean, double bound,
+                                 const torch::Tensor& mask = {});
 // Mean KL(pi_old || pi) over the batch.
 torch::Tensor mean_kl(const GaussianDist& old_dist, const GaussianDist& dist,
                       const Shard& shard = {});

@@ -15,6 +15,7 @@ struct Batch {
   torch::Tensor actions;    // [T N, A] policy-space actions that were sampled
   torch::Tensor log_probs;  // [T N] log pi_old(a | s) at sampling
   torch::Tensor means, log_stds;  // [T N, A] pi_old at sampling: the policy that acted
+  torch::Tensor masks;            // [T N, A] its action mask (GaussianDist::mask), or undefined
   torch::Tensor rewards;    // [T N]
   torch::Tensor steps;      // [T N] time step within the episode (float), for baselines
   std::vector<uint8_t> terminated, truncated;  // [T N]

@@ -62,7 +62,7 @@ UpdateStats Npo::update(GaussianPolicy& policy, const UpdateData& data) {
         shard.distributed() ? shard.every_kth(cfg_.fvp_subsample, &fvp_rows)
                             : torch::arange(0, data.obs.size(0), cfg_.fvp_subsample);
     fvp_obs = data.obs.index_select(0, idx);
-    fvp_old = {data.old_dist.mean.index_select(0, idx), data.old_dist.log_std.index_select(0, idx)};
+    fvp_old = data.old_dist.rows(idx);
   }
   const FisherVectorProduct Hv(policy, fvp_obs, fvp_old, params, cfg_.cg_damping, shard, fvp_rows,
                                policy->regularizer());

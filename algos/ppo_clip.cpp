@@ -39,10 +39,16 @@ UpdateStats PpoClip::update(GaussianPolicy& policy, const UpdateData& data) {
     return per_action ? GaussianPolicyImpl::log_prob_elements(d, a)
                       : GaussianPolicyImpl::log_prob(d, a);
   };
+  // Per element: the mean over the acting elements (all of them without an action mask).
+  const auto element_mean = [](const torch::Tensor& x, const torch::Tensor& mask) {
+    if (!mask.defined()) return x.mean(-1);
+    return (x * mask).sum(-1) / mask.sum(-1).clamp_min(1.0);
+  };
   const auto objective = [&](const torch::Tensor& logp, const torch::Tensor& old_logp,
-                             const torch::Tensor& adv) {
+                             const torch::Tensor& adv, const torch::Tensor& mask) {
     if (!per_action) return ppo_clip_objective(logp, old_logp, adv, cfg_.clip_range);
-    return ppo_clip_objective(logp, old_logp, adv.unsqueeze(1), cfg_.clip_range).mean(-1);
+    return element_mean(ppo_clip_objective(logp, old_logp, adv.unsqueeze(1), cfg_.clip_range),
+                        mask);
   };
   const torch::Tensor old_ratio_log_probs =
       per_action ? GaussianPolicyImpl::log_prob_elements(data.old_dist, data.actions)
@@ -51,7 +57,8 @@ UpdateStats PpoClip::update(GaussianPolicy& policy, const UpdateData& data) {
   const auto batch_loss = [&](const GaussianDist& d) {
     torch::NoGradGuard g;
     const torch::Tensor obj =
-        objective(ratio_log_probs(d, data.actions), old_ratio_log_probs, data.advantages);
+        objective(ratio_log_probs(d, data.actions), old_ratio_log_probs, data.advantages,
+                  data.old_dist.mask);
     return s.total((-s.mean(obj) + distribution_terms(d, cfg_, s, s.global_rows)).item<double>()) +
            policy->regularizer().item<double>();
   };
@@ -66,12 +73,13 @@ UpdateStats PpoClip::update(GaussianPolicy& policy, const UpdateData& data) {
       torch::Tensor adv = data.advantages.index_select(0, idx);
       if (cfg_.normalize_minibatch_advantages && mb > 1) adv = s.standardize(adv, mb);
       torch::Tensor loss = s.once(policy->regularizer());
-      torch::Tensor logp, old_logp;
+      torch::Tensor logp, old_logp, mask;
       if (idx.numel() > 0) {  // a rank may hold none of a minibatch's rows
         const GaussianDist d = policy->dist(data.obs.index_select(0, idx));
         logp = ratio_log_probs(d, data.actions.index_select(0, idx));
         old_logp = old_ratio_log_probs.index_select(0, idx);
-        loss = -s.mean(objective(logp, old_logp, adv), mb) + loss +
+        mask = d.mask;
+        loss = -s.mean(objective(logp, old_logp, adv, mask), mb) + loss +
                distribution_terms(d, cfg_, s, mb);
       }
       adam_.zero_grad();
@@ -84,7 +92,7 @@ UpdateStats PpoClip::update(GaussianPolicy& policy, const UpdateData& data) {
         torch::NoGradGuard g;
         torch::Tensor clipped =
             ((torch::exp(logp - old_logp) - 1.0).abs() > cfg_.clip_range).to(torch::kFloat32);
-        if (per_action) clipped = clipped.mean(-1);  // the fraction of clipped elements
+        if (per_action) clipped = element_mean(clipped, mask);  // the fraction of clipped elements
         clip_fraction += s.mean(clipped, mb).item<double>();
       }
       ++minibatch_count;

@@ -39,6 +39,10 @@ Batch Sampler::collect(GaussianPolicy& policy, at::Generator& gen, uint64_t epis
     b.actions.narrow(0, static_cast<int64_t>(t) * N, N).copy_(a);
     b.means.narrow(0, static_cast<int64_t>(t) * N, N).copy_(d.mean);
     b.log_stds.narrow(0, static_cast<int64_t>(t) * N, N).copy_(d.log_std);
+    if (d.mask.defined()) {
+      if (!b.masks.defined()) b.masks = torch::zeros({static_cast<int64_t>(T) * N, A});
+      b.masks.narrow(0, static_cast<int64_t>(t) * N, N).copy_(d.mask);
+    }
     b.log_probs.narrow(0, static_cast<int64_t>(t) * N, N).copy_(GaussianPolicyImpl::log_prob(d, a));
     const torch::Tensor env_action = policy->to_env_action(a).contiguous();
     venv_.step({env_action.data_ptr<float>(), static_cast<std::size_t>(N * A)});

@@ -22,6 +22,12 @@ struct EnvSpec {
   // For envs whose observation is per cell ([cells x features]): the cell at which each action
   // element acts (e.g. the cell of each metered on-ramp). Empty otherwise.
   std::vector<int> controlled_cells;
+  // Envs whose observation is [cells x features] with cells that may be padding (a batch of
+  // corridors of different lengths): the feature that is 1 on a real cell and 0 on padding, and
+  // the feature that is 1 where the action element of that cell acts (elsewhere the action is
+  // ignored and left out of the policy's log-probability). -1: every cell real, every action live.
+  int cell_valid_feature = -1;
+  int action_mask_feature = -1;
   std::size_t obs_size() const { return observation.size(); }
   std::size_t act_size() const { return action.size(); }
 };

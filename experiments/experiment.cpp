@@ -33,6 +33,9 @@ TrainConfig TrainConfig::read(const Config& c) {
                           ranks + "\"");
     t.ranks = static_cast<int>(r);
   }
+  t.init = c.get<std::string>("init", t.init);
+  if (!t.init.empty() && !std::filesystem::is_directory(t.init))
+    c.fail("init", "expected a run directory (e.g. models/generalist), got \"" + t.init + "\"");
   t.checkpoint_every = c.get("checkpoint_every", t.checkpoint_every, at_least(1));
   t.eval_every = c.get("eval_every", t.eval_every, at_least(0));
   t.log_timings = c.get("log_timings", t.log_timings);

@@ -25,6 +25,9 @@ struct TrainConfig {
   // not started by an MPI launcher; "auto" in the file: the cores, lowered to a divisor of
   // num_envs. Under MPI the launcher's ranks are used instead.
   int ranks = 1;
+  // A corridor-set run (e.g. models/generalist) whose weights start the policy (fine-tuning;
+  // experiments/generalist.hpp); empty: fresh weights. A path from the working directory.
+  std::string init;
   int checkpoint_every = 1; // iterations between checkpoints
   int eval_every = 5;       // iterations between deterministic evaluation episodes (0: never)
   bool log_timings = true;  // false: wall-clock columns left empty, progress.csv byte-identical

@@ -12,6 +12,7 @@
 #include "core/episode.hpp"
 #include "core/torch/tensor_view.hpp"
 #include "core/torch/threads.hpp"
+#include "experiments/generalist.hpp"
 #include "experiments/policy_controller.hpp"
 
 namespace lwrl {
@@ -66,6 +67,7 @@ Trainer::Trainer(const Experiment& exp, RunDir run, bool resume, dist::Communica
     torch::manual_seed(exp.seed);
     policy_ = GaussianPolicy(exp.policy, spec);
     baseline_ = make_baseline(exp.baseline, spec);
+    if (!exp.train.init.empty()) init_policy_from_run(policy_, exp.train.init);
     algo_ = make_algorithm(exp.algo, policy_);
   }
   sampler_ = std::make_unique<Sampler>(*venv_, exp.steps_per_env(spec.horizon), first_slot_,
@@ -105,7 +107,7 @@ void Trainer::check_finite(double v, const std::string& what) const {
 void Trainer::update_normalizer(const torch::Tensor& obs) {
   if (!comm_->distributed()) return policy_->update_normalizer(obs);
   // Chan merge of every rank's batch statistics, in rank order (running_mean_std.hpp).
-  const torch::Tensor x = obs.detach().to(torch::kFloat32).contiguous().reshape({obs.size(0), -1});
+  const torch::Tensor x = policy_->normalizer_rows(obs);
   const auto dim = static_cast<std::size_t>(x.size(1));
   RunningMeanStd mine(dim);
   mine.update({x.data_ptr<float>(), static_cast<std::size_t>(x.numel())},

@@ -38,4 +38,11 @@ torch::Tensor Conv1dEncoderImpl::forward(const torch::Tensor& x) {
   return h;
 }
 
+torch::Tensor Conv1dEncoderImpl::forward(const torch::Tensor& x, const torch::Tensor& valid) {
+  if (!valid.defined()) return forward(x);
+  torch::Tensor h = x * valid;
+  for (auto& conv : layers_) h = apply_activation(conv->forward(h), activation_) * valid;
+  return h;
+}
+
 }  // namespace lwrl

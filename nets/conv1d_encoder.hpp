@@ -16,6 +16,10 @@ class Conv1dEncoderImpl : public torch::nn::Module {
   Conv1dEncoderImpl(int64_t in_channels, const std::vector<int>& channels,
                     const std::vector<int>& kernels, const std::string& activation = "tanh");
   torch::Tensor forward(const torch::Tensor& x);
+  // valid [B, 1, N]: 1 on real cells, 0 on padding. Every layer's output is zeroed on the
+  // padding, so a padded road gives, on its real cells, what the road alone gives (the zero
+  // padding of "same" convolutions). Undefined: forward(x).
+  torch::Tensor forward(const torch::Tensor& x, const torch::Tensor& valid);
 
   int64_t in_channels() const { return in_channels_; }
   int64_t out_channels() const { return out_channels_; }

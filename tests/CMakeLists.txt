@@ -3,7 +3,7 @@ add_library(lwrl_gtest_main STATIC support/gtest_main.cpp)
 target_link_libraries(lwrl_gtest_main PUBLIC GTest::gtest)
 target_include_directories(lwrl_gtest_main PRIVATE ${PROJECT_SOURCE_DIR})
 foreach(d core envs/lwr envs/bay_bridge envs/painter envs/scenario envs/ctm envs/freeway
-          envs/pendulum envs/conformance envs/registry agents/controllers agents/optimal
+          envs/pendulum envs/conformance envs/registry envs/corridors agents/controllers agents/optimal
           agents/policies nets algos experiments tools reliability dist)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${d}/CMakeLists.txt)
     add_subdirectory(${d})

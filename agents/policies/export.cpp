@@ -57,6 +57,11 @@ torch::jit::Module export_module(GaussianPolicy& p) {
   if (cfg.normalize_obs)
     src << "    x = torch.clamp((x - self.obs_mean) / self.obs_std, " << std::to_string(-kObsClip) << ", "
         << std::to_string(kObsClip) << ")\n";
+  if (spec.cell_valid_feature >= 0)  // padding cells read 0 (GaussianPolicyImpl::normalize)
+    src << "    raw = obs.float().reshape([b, " << shape[0] << ", " << shape[1] << "])\n"
+        << "    valid = (raw[:, :, " << spec.cell_valid_feature << "] > 0.5).float()\n"
+        << "    x = (x.view([b, " << shape[0] << ", " << shape[1]
+        << "]) * valid.unsqueeze(2)).reshape([b, " << obs_size << "])\n";
   if (p->mlp) {
     const auto& layers = p->mlp->layers();
     for (std::size_t i = 0; i < layers.size(); ++i) {
@@ -80,7 +85,7 @@ torch::jit::Module export_module(GaussianPolicy& p) {
           << activation_script(p->encoder->activation(), "torch.conv1d(h, self." + w +
                                                              ", self." + bb + ", [1], [" +
                                                              std::to_string(pad) + "])")
-          << "\n";
+          << (spec.cell_valid_feature >= 0 ? " * valid.unsqueeze(1)" : "") << "\n";
     }
     auto& heads = p->heads;
     buffer("cell_index", torch::tensor(std::vector<int64_t>(heads->cells().begin(),

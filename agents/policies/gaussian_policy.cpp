@@ -13,10 +13,28 @@ constexpr double kLog2Pi = 1.8378770664093453;  // log(2 pi)
 torch::Tensor float_tensor(const std::vector<float>& v) {
   return torch::tensor(v, torch::kFloat32);
 }
+
+std::size_t stats_dim(const PolicyConfig& cfg, const EnvSpec& spec) {
+  if (cfg.obs_norm != "feature") return spec.obs_size();
+  if (spec.observation.shape.size() != 2)
+    throw InputError("policy for env " + spec.name + ": obs_norm: feature needs a [cells x "
+                     "features] observation, got " + spec.observation.describe());
+  return static_cast<std::size_t>(spec.observation.shape[1]);
+}
 }  // namespace
 
+GaussianDist GaussianDist::rows(const torch::Tensor& index) const {
+  GaussianDist d{mean.index_select(0, index), log_std.index_select(0, index), {}};
+  if (mask.defined()) d.mask = mask.index_select(0, index);
+  return d;
+}
+
+torch::Tensor GaussianDist::sum_elements(const torch::Tensor& x) const {
+  return mask.defined() ? (x * mask).sum(-1) : x.sum(-1);
+}
+
 GaussianPolicyImpl::GaussianPolicyImpl(const PolicyConfig& cfg, const EnvSpec& spec)
-    : cfg_(cfg), spec_(spec), rms_(spec.obs_size()),
+    : cfg_(cfg), spec_(spec), rms_(stats_dim(cfg, spec)),
       obs_size_(static_cast<int64_t>(spec.obs_size())),
       act_size_(static_cast<int64_t>(spec.act_size())) {
   const std::string what = "policy for env " + spec.name;
@@ -92,14 +110,25 @@ void GaussianPolicyImpl::refresh_obs_buffers() {
   const auto& mean = rms_.mean();
   auto m = obs_mean.accessor<float, 1>();
   auto s = obs_std.accessor<float, 1>();
+  // Per feature: element i of [cells x features] is feature i % features.
+  const std::size_t dim = rms_.dim();
   for (int64_t i = 0; i < obs_size_; ++i) {
-    m[i] = static_cast<float>(mean[i]);
-    s[i] = static_cast<float>(std::sqrt(var[i] + kObsEps));
+    const std::size_t k = static_cast<std::size_t>(i) % dim;
+    m[i] = static_cast<float>(mean[k]);
+    s[i] = static_cast<float>(std::sqrt(var[k] + kObsEps));
   }
 }
 
+torch::Tensor GaussianPolicyImpl::normalizer_rows(const torch::Tensor& obs) const {
+  const int64_t dim = static_cast<int64_t>(rms_.dim());
+  torch::Tensor x = obs.detach().to(torch::kFloat32).contiguous().reshape({-1, dim});
+  if (dim != obs_size_ && spec_.cell_valid_feature >= 0)  // per feature: real cells only
+    x = x.index({x.select(1, spec_.cell_valid_feature) > 0.5});
+  return x.contiguous();
+}
+
 void GaussianPolicyImpl::update_normalizer(const torch::Tensor& obs) {
-  const torch::Tensor x = obs.detach().to(torch::kFloat32).contiguous().reshape({-1, obs_size_});
+  const torch::Tensor x = normalizer_rows(obs);
   rms_.update(span<const float>(x.data_ptr<float>(), static_cast<std::size_t>(x.numel())),
               static_cast<std::size_t>(x.size(0)));
   refresh_obs_buffers();
@@ -112,16 +141,41 @@ void GaussianPolicyImpl::set_obs_stats(const RunningMeanStd& rms) {
   refresh_obs_buffers();
 }
 
+int64_t GaussianPolicyImpl::obs_stats_dim() const { return static_cast<int64_t>(rms_.dim()); }
+
+torch::Tensor GaussianPolicyImpl::valid_cells(const torch::Tensor& obs) const {
+  if (spec_.cell_valid_feature < 0) return {};
+  const auto& shape = spec_.observation.shape;
+  const torch::Tensor raw = obs.to(torch::kFloat32).reshape({obs.size(0), shape[0], shape[1]});
+  return (raw.select(2, spec_.cell_valid_feature) > 0.5).to(torch::kFloat32);
+}
+
+torch::Tensor GaussianPolicyImpl::action_mask(const torch::Tensor& obs) const {
+  if (spec_.action_mask_feature < 0) return {};
+  const auto& shape = spec_.observation.shape;
+  const torch::Tensor x = obs.to(torch::kFloat32).reshape({obs.size(0), shape[0], shape[1]});
+  const torch::Tensor cells = torch::tensor(
+      std::vector<int64_t>(spec_.controlled_cells.begin(), spec_.controlled_cells.end()),
+      torch::kInt64);
+  return (x.select(2, spec_.action_mask_feature).index_select(1, cells) > 0.5)
+      .to(torch::kFloat32);
+}
+
 torch::Tensor GaussianPolicyImpl::normalize(const torch::Tensor& obs) const {
   TORCH_CHECK(obs.dim() >= 1 && obs.numel() == obs.size(0) * obs_size_,
               "policy: expected observations [B, ", spec_.observation.describe(), "], got ",
               obs.sizes());
   torch::Tensor x = obs.to(torch::kFloat32).reshape({obs.size(0), obs_size_});
-  if (!cfg_.normalize_obs) return x;
-  return torch::clamp((x - obs_mean) / obs_std, -kObsClip, kObsClip);
+  if (cfg_.normalize_obs) x = torch::clamp((x - obs_mean) / obs_std, -kObsClip, kObsClip);
+  const torch::Tensor valid = valid_cells(obs);  // padding cells read 0, as the conv's padding
+  if (valid.defined()) {
+    const auto& shape = spec_.observation.shape;
+    x = (x.view({obs.size(0), shape[0], shape[1]}) * valid.unsqueeze(2)).reshape({obs.size(0), obs_size_});
+  }
+  return x;
 }
 
-RampOutput GaussianPolicyImpl::conv_forward(const torch::Tensor& x) {
+RampOutput GaussianPolicyImpl::conv_forward(const torch::Tensor& x, const torch::Tensor& valid) {
   const int64_t batch = x.size(0);
   const auto& shape = spec_.observation.shape;
   if (batch > kConvChunkRows) {
@@ -131,7 +185,9 @@ RampOutput GaussianPolicyImpl::conv_forward(const torch::Tensor& x) {
     // blocks give the same values; autograd flows through the concatenation.
     std::vector<torch::Tensor> means, log_stds;
     for (int64_t at = 0; at < batch; at += kConvChunkRows) {
-      RampOutput part = conv_forward(x.narrow(0, at, std::min(kConvChunkRows, batch - at)));
+      const int64_t rows = std::min(kConvChunkRows, batch - at);
+      RampOutput part = conv_forward(x.narrow(0, at, rows),
+                                     valid.defined() ? valid.narrow(0, at, rows) : valid);
       means.push_back(part.mean);
       if (part.log_std.defined()) log_stds.push_back(part.log_std);
     }
@@ -141,7 +197,9 @@ RampOutput GaussianPolicyImpl::conv_forward(const torch::Tensor& x) {
     return out;
   }
   // [B, cells, features] -> [B, features, cells]: the encoder convolves over the cells.
-  return heads->forward(encoder->forward(x.view({batch, shape[0], shape[1]}).transpose(1, 2)));
+  const torch::Tensor h = x.view({batch, shape[0], shape[1]}).transpose(1, 2);
+  return heads->forward(valid.defined() ? encoder->forward(h, valid.unsqueeze(1))
+                                        : encoder->forward(h));
 }
 
 GaussianDist GaussianPolicyImpl::dist(const torch::Tensor& obs) {
@@ -152,13 +210,14 @@ GaussianDist GaussianPolicyImpl::dist(const torch::Tensor& obs) {
   if (mlp) {
     d.mean = mlp->forward(x);
   } else {
-    RampOutput out = conv_forward(x);
+    RampOutput out = conv_forward(x, valid_cells(obs));
     d.mean = out.mean;
     raw_log_std = out.log_std;
   }
   if (cfg_.bounded_mean) d.mean = torch::tanh(d.mean);
   if (!raw_log_std.defined()) raw_log_std = log_std.unsqueeze(0).expand({batch, act_size_});
   d.log_std = torch::clamp_min(raw_log_std, cfg_.min_log_std);
+  d.mask = action_mask(obs);
   return d;
 }
 
@@ -178,25 +237,26 @@ torch::Tensor GaussianPolicyImpl::sample_rows(const GaussianDist& d, at::Generat
 
 // log N(a; mu, sigma) = -1/2 sum_i [((a_i - mu_i)/sigma_i)^2 + 2 log sigma_i + log 2 pi]
 torch::Tensor GaussianPolicyImpl::log_prob(const GaussianDist& d, const torch::Tensor& a) {
-  return log_prob_elements(d, a).sum(-1);
+  return d.sum_elements(log_prob_elements(d, a));
 }
 
 torch::Tensor GaussianPolicyImpl::log_prob_elements(const GaussianDist& d, const torch::Tensor& a) {
   const torch::Tensor z = (a - d.mean) * torch::exp(-d.log_std);
-  return -0.5 * (z.pow(2) + 2.0 * d.log_std + kLog2Pi);
+  const torch::Tensor lp = -0.5 * (z.pow(2) + 2.0 * d.log_std + kLog2Pi);
+  return d.mask.defined() ? lp * d.mask : lp;
 }
 
 // H = sum_i [log sigma_i + 1/2 log(2 pi e)]
 torch::Tensor GaussianPolicyImpl::entropy(const GaussianDist& d) {
-  return (d.log_std + 0.5 * (kLog2Pi + 1.0)).sum(-1);
+  return d.sum_elements(d.log_std + 0.5 * (kLog2Pi + 1.0));
 }
 
 // KL(p||q) = sum_i [log(s_q/s_p) + (s_p^2 + (mu_p - mu_q)^2) / (2 s_q^2) - 1/2]
 torch::Tensor GaussianPolicyImpl::kl(const GaussianDist& p, const GaussianDist& q) {
   const torch::Tensor var_p = torch::exp(2.0 * p.log_std);
   const torch::Tensor var_q = torch::exp(2.0 * q.log_std);
-  return (q.log_std - p.log_std + (var_p + (p.mean - q.mean).pow(2)) / (2.0 * var_q) - 0.5)
-      .sum(-1);
+  return (p.mask.defined() ? p : q)
+      .sum_elements(q.log_std - p.log_std + (var_p + (p.mean - q.mean).pow(2)) / (2.0 * var_q) - 0.5);
 }
 
 // Squashed Gaussian a = tanh(u): H(a) = H(u) + E[sum_i log(1 - tanh(u_i)^2)] (change of
@@ -204,7 +264,7 @@ torch::Tensor GaussianPolicyImpl::kl(const GaussianDist& p, const GaussianDist& 
 // correction: the Jacobian cancels in pi_new(a)/pi_old(a), and KL is invariant under tanh.
 torch::Tensor GaussianPolicyImpl::action_entropy(const GaussianDist& d, const torch::Tensor& u) const {
   if (cfg_.squash != "tanh") return entropy(d);
-  return entropy(d) + torch::log1p(-torch::tanh(u).pow(2) + 1e-12).sum(-1);
+  return entropy(d) + d.sum_elements(torch::log1p(-torch::tanh(u).pow(2) + 1e-12));
 }
 
 torch::Tensor GaussianPolicyImpl::mean_action(const torch::Tensor& obs) {

@@ -19,6 +19,12 @@ namespace lwrl {
 
 struct GaussianDist {
   torch::Tensor mean, log_std;  // both [B, A] (log_std expanded)
+  // [B, A]: 1 where the action element acts, 0 where the env ignores it (padding, cells without
+  // a metered ramp; EnvSpec::action_mask_feature). Undefined: every element acts. Log-probability,
+  // entropy and KL sum over the acting elements only.
+  torch::Tensor mask;
+  GaussianDist rows(const torch::Tensor& index) const;  // the rows `index` of every tensor
+  torch::Tensor sum_elements(const torch::Tensor& x) const;  // [B, A] -> [B], over acting elements
 };
 
 // Observations are normalised as (x - mean) / std, clipped to +-kObsClip.
@@ -54,6 +60,11 @@ class GaussianPolicyImpl : public torch::nn::Module {
   torch::Tensor to_env_action(const torch::Tensor& a) const;
   torch::Tensor regularizer();  // scalar: the MWR penalty (mwr heads) or 0
   void update_normalizer(const torch::Tensor& obs);  // adds a batch [B, obs_shape...]
+  // The rows the normaliser's statistics are over: [B, obs_size], or [real cells, features]
+  // with obs_norm: feature.
+  torch::Tensor normalizer_rows(const torch::Tensor& obs) const;
+  // [B, A] action mask of raw observations (EnvSpec::action_mask_feature), undefined without.
+  torch::Tensor action_mask(const torch::Tensor& obs) const;
   // Normalised observations as dist() sees them, [B, obs_size] (e.g. for baselines).
   torch::Tensor normalize(const torch::Tensor& obs) const;
   // Everything the optimisers update, W_0 of mwr heads included (only the penalty moves it).
@@ -62,7 +73,10 @@ class GaussianPolicyImpl : public torch::nn::Module {
   const EnvSpec& spec() const { return spec_; }
   const PolicyConfig& config() const { return cfg_; }
   const RunningMeanStd& obs_stats() const { return rms_; }
-  void set_obs_stats(const RunningMeanStd& rms);  // replaces the statistics (e.g. MPI-merged)
+  // Replaces the statistics (e.g. MPI-merged): obs_size values, or one per feature with
+  // obs_norm: feature.
+  void set_obs_stats(const RunningMeanStd& rms);
+  int64_t obs_stats_dim() const;
 
   // The networks (exactly one of mlp / encoder+heads is set) and the normalisation buffers, for
   // the TorchScript export.
@@ -74,7 +88,9 @@ class GaussianPolicyImpl : public torch::nn::Module {
   torch::Tensor act_scale, act_offset, act_low, act_high;  // [A] buffers
 
  private:
-  RampOutput conv_forward(const torch::Tensor& x);  // normalised [B, obs_size] -> ramp outputs
+  // normalised [B, obs_size] -> ramp outputs; valid [B, cells] (valid_cells) or undefined.
+  RampOutput conv_forward(const torch::Tensor& x, const torch::Tensor& valid);
+  torch::Tensor valid_cells(const torch::Tensor& obs) const;  // [B, cells] or undefined
   void refresh_obs_buffers();
   PolicyConfig cfg_;
   EnvSpec spec_;

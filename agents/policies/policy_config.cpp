@@ -28,6 +28,7 @@ PolicyConfig PolicyConfig::read(const Config& s) {
                                std::to_string(c.min_log_std) + ")");
   c.per_ramp_log_std = s.get<bool>("per_ramp_log_std", c.per_ramp_log_std);
   c.normalize_obs = s.get<bool>("normalize_obs", c.normalize_obs);
+  c.obs_norm = s.choice("obs_norm", c.obs_norm, {"element", "feature"});
   c.last_layer_scale = s.get<double>("last_layer_scale", c.last_layer_scale, positive());
   c.init_mean = s.get<double>("init_mean", c.init_mean);
   c.squash = s.choice("squash", c.squash, {"clip", "tanh"});

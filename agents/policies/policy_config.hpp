@@ -20,6 +20,10 @@ struct PolicyConfig {
   // the mean); false -> a state-independent log-std parameter per action element.
   bool per_ramp_log_std = false;
   bool normalize_obs = true;
+  // "element": statistics per observation element (per cell and feature: a policy for one
+  // corridor); "feature": per feature over every real cell, so that the same numbers normalise
+  // any corridor (the generalist policy; needs a [cells x features] observation).
+  std::string obs_norm = "element";
   double last_layer_scale = 0.01;
   // Initial policy-space mean (the output bias): 0 is the middle of the action box, 1 its top
   // (for ramp metering: start from the maximum rate, i.e. from no metering).

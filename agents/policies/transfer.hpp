@@ -20,5 +20,10 @@ bool same_layout(const EnvSpec& a, const EnvSpec& b);
 // (no head for a new ramp), or a different number of observation features per cell.
 GaussianPolicy transfer_policy(GaussianPolicy& source, const EnvSpec& target,
                                const RunningMeanStd& target_obs_stats);
+// The same with another head sharing for the target (`cfg`: the source's network otherwise):
+// a shared head or MWR's reference starts every target head, and MWR's W_0 (fine-tuning a
+// generalist with MWR). With obs_norm: feature the statistics are the source's per feature.
+GaussianPolicy transfer_policy(GaussianPolicy& source, const EnvSpec& target,
+                               const RunningMeanStd& target_obs_stats, const PolicyConfig& cfg);
 
 }  // namespace lwrl

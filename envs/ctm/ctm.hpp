@@ -52,6 +52,7 @@ class Ctm {
 
   // Multiplies the demand of each source: factors[0] the mainline, factors[1 + j] on-ramp j.
   void set_demand_factors(span<const double> factors);
+  span<const double> demand_factors() const { return demand_factor_; }
 
   double dt() const { return dt_s_; }
   std::size_t num_cells() const { return n_.size(); }

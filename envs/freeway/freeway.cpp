@@ -24,8 +24,10 @@ std::vector<double> scalar_or_list(const Config& env, const std::string& key) {
 
 }  // namespace
 
-FreewayConfig FreewayConfig::read(const Config& env) {
-  FreewayConfig c;
+FreewayConfig FreewayConfig::read(const Config& env) { return read(env, FreewayConfig{}); }
+
+FreewayConfig FreewayConfig::read(const Config& env, const FreewayConfig& defaults) {
+  FreewayConfig c = defaults;
   if (env.has("type")) env.get<std::string>("type", "freeway");  // the registry's key
   c.scenario = env.get<std::string>("scenario", c.scenario);
   c.scenario_base_dir = env.get<std::string>("scenario_base_dir", c.scenario_base_dir);
@@ -154,11 +156,18 @@ void Freeway::advance(double seconds, bool metered) {
   }
 }
 
+void Freeway::set_demand_scale(double scale) {
+  if (!(scale > 0) || !std::isfinite(scale))
+    throw InputError("freeway env (scenario '" + scenario_.name +
+                     "'): the demand scale must be a positive number, got " + std::to_string(scale));
+  demand_scale_ = scale;
+}
+
 void Freeway::reset(uint64_t seed, span<float> obs) {
   rng_.reseed(seed);
   const double sd = config_.demand_noise;
   const double day = sd > 0 ? rng_.normal() : 0.0;
-  for (double& f : factors_) f = sd > 0 ? std::exp(sd * (day + rng_.normal())) : 1.0;
+  for (double& f : factors_) f = demand_scale_ * (sd > 0 ? std::exp(sd * (day + rng_.normal())) : 1.0);
   ctm_.set_demand_factors(factors_);
   ctm_.reset();
   if (from_initial_) {

@@ -49,6 +49,8 @@ struct FreewayConfig {
   // common day factor exp(sd x N(0,1)), drawn from the reset seed. 0 = deterministic demand.
   double demand_noise = 0.02;
   static FreewayConfig read(const Config& env);
+  // Keys absent from `env` take the values of `defaults`.
+  static FreewayConfig read(const Config& env, const FreewayConfig& defaults);
 };
 
 class Freeway : public Env {
@@ -75,6 +77,10 @@ class Freeway : public Env {
   bool starts_from_initial_vehicles() const { return from_initial_; }
   // The rate applied to each action element during the last decision (veh/h).
   span<const double> applied_rate_vph() const { return applied_; }
+  // Multiplies every source's demand from the next reset() on (days lighter or heavier than the
+  // scenario's; the demand noise applies on top). 1 by default.
+  void set_demand_scale(double scale);
+  double demand_scale() const { return demand_scale_; }
 
  private:
   void write_obs(span<float> obs);
@@ -94,6 +100,7 @@ class Freeway : public Env {
   Rng rng_;
   CtmTotals start_totals_;
   double t_s_ = 0;
+  double demand_scale_ = 1;
   double warmup_s_ = FreewayConfig::kDefaultWarmup_s;
   bool from_initial_ = false;   // reset() starts from scenario_.initial_vehicles
   std::string initial_note_;

@@ -14,7 +14,7 @@ namespace lwrl::cli {
 
 namespace {
 struct TrainArgs {
-  std::string experiment, out;
+  std::string experiment, out, init;
   std::vector<std::string> sets;
   int64_t seed = -1;
   bool resume = false, no_eval = false;
@@ -23,7 +23,9 @@ struct TrainArgs {
 
 int train(const TrainArgs& a) {
   dist::Communicator& comm = dist::world();
-  const Experiment exp = Experiment::load(a.experiment, a.sets, a.seed);
+  std::vector<std::string> sets = a.sets;
+  if (!a.init.empty()) sets.push_back("train.init=" + a.init);
+  const Experiment exp = Experiment::load(a.experiment, sets, a.seed);
   const RunDir run = run_dir_for(a.out, exp.name, exp.seed);
   // The clairvoyant bound's LPs (one per evaluation day, each in a child process) are solved
   // on a thread of their own while training runs (rank 0 only, once its log file is set); once
@@ -61,6 +63,9 @@ void add_train(CLI::App& app, Action& run) {
   c->add_option("--seed", args->seed, "Seed (replaces the file's)")->check(CLI::NonNegativeNumber);
   c->add_option("--out", args->out, "Run directory (default runs/<name>/<seed>)");
   c->add_flag("--resume", args->resume, "Continue from the run directory's checkpoint");
+  c->add_option("--init", args->init,
+                "Start from a corridor-set run's weights, e.g. models/generalist (train.init)")
+      ->check(CLI::ExistingDirectory);
   c->add_flag("--no-eval", args->no_eval, "Skip the evaluation against the expert controllers");
   c->add_option("--eval-episodes", args->eval_episodes, "Evaluation episodes (default eval.episodes)")
       ->check(CLI::PositiveNumber);

@@ -42,7 +42,11 @@ const std::map<std::string, std::string>& cheap_settings() {
     std::ofstream(scratch().file("tiny.yaml")) << kTinyCorridor;
     return std::map<std::string, std::string>{
         {"freeway",
-         "  scenario: " + scratch().file("tiny.yaml") + "\n  warmup_s: 64\n  duration_s: 640\n"}};
+         "  scenario: " + scratch().file("tiny.yaml") + "\n  warmup_s: 64\n  duration_s: 640\n"},
+        {"corridors", "  corridors:\n    - {scenario: " + scratch().file("tiny.yaml") +
+                          ", warmup_s: 64}\n    - {scenario: " + scratch().file("tiny.yaml") +
+                          ", warmup_s: 128}\n"
+                          "  duration_s: 640\n  demand_scale: [0.8, 1.2]\n"}};
   }();
   return m;
 }
@@ -160,9 +164,12 @@ TEST_P(EnvConformance, StepsStayFiniteInsideTheBoxAndTruncateAtTheHorizon) {
     EXPECT_LE(k, s.horizon);
     const TrafficMetrics m = env->metrics();
     if (!m.valid) continue;  // not a traffic env
-    for (double v : {m.vht_mainline, m.vht_queue, m.vmt, m.delay, m.vehicles_out,
-                     m.vehicles_mainline, m.vehicles_queue})
+    for (double v : {m.vht_mainline, m.vht_queue, m.vmt, m.vehicles_out, m.vehicles_mainline,
+                     m.vehicles_queue})
       EXPECT_TRUE(std::isfinite(v) && v >= -1e-9) << v;
+    // Delay = VHT - distance / v_f: the CTM's VHT sums the vehicles at each step's start and its
+    // distance the mid-step flows, so on a filling network the difference may dip just below 0.
+    EXPECT_TRUE(std::isfinite(m.delay) && m.delay >= -0.01 * m.vht()) << m.delay;
     EXPECT_NEAR(m.duration_h, k * s.decision_dt_s / 3600, 1e-9);
     EXPECT_GT(m.vht(), 0);
   }

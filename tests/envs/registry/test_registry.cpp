@@ -25,7 +25,7 @@ Config env_section(const std::string& yaml) {
 // This executable references no env code: the four types come from the registration objects.
 TEST(EnvRegistry, BuiltInTypesAreRegisteredThroughTheLinkLine) {
   const std::vector<std::string> types = env_types();
-  for (const char* t : {"bay_bridge", "freeway", "painter", "pendulum", "point_queue"})
+  for (const char* t : {"bay_bridge", "corridors", "freeway", "painter", "pendulum", "point_queue"})
     EXPECT_TRUE(std::count(types.begin(), types.end(), t) == 1) << t;
   EXPECT_TRUE(std::is_sorted(types.begin(), types.end()));
 }
@@ -94,7 +94,7 @@ TEST(EnvRegistry, AnUnknownTypeNamesTheRegisteredOnes) {
   } catch (const InputError& e) {
     const std::string m = e.what();
     EXPECT_NE(m.find("exp.yaml:2: env.type"), std::string::npos) << m;
-    EXPECT_NE(m.find("one of bay_bridge, freeway, painter, pendulum, point_queue"),
+    EXPECT_NE(m.find("one of bay_bridge, corridors, freeway, painter, pendulum, point_queue"),
               std::string::npos) << m;
     EXPECT_NE(m.find("ring_road"), std::string::npos) << m;
   }

@@ -1,0 +1,46 @@
+#pragma once
+// How the generalist's action u in [-1, 1] (one per metered ramp) becomes a metering rate
+// (docs/generalist.md, "Do no harm"):
+//   residual:  r = clamp(r_ALINEA 2^(s u), r_min, r_max)     (u = 0 is ALINEA; s = residual_scale)
+//   absolute:  r = r_min + (u + 1) / 2 (r_max - r_min)
+// r_ALINEA is the rate ALINEA (controllers.hpp, the comparisons' settings) sets in the same
+// state. The correction is a factor, not a share of the rate box: ramp capacities in real files
+// (the box's top) range from 900 to 12000 veh/h, and one u must mean the same on every ramp.
+// With `gate` (residual only), a ramp that ALINEA leaves open stays open: where its downstream
+// cell is well below the set-point (ALINEA at r_max) or its queue override has opened it, the
+// rate is r_max whatever u. The policy then adjusts metering only where ALINEA meters, and a
+// free-flowing corridor is never metered (the "do no harm" design).
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/span.hpp"
+
+namespace lwrl {
+
+class Alinea;
+class Freeway;
+
+struct ResidualOptions {
+  std::string control = "residual";  // "residual" | "absolute"
+  double residual_scale = 1.0;  // u = +-1: ALINEA's rate doubled or halved
+  bool gate = true;
+};
+
+class ResidualMetering {
+ public:
+  ResidualMetering(const ResidualOptions& options, const Freeway& env);
+  ~ResidualMetering();
+  // The expert's rate in the env's state now, per metered ramp (veh/h; empty when absolute).
+  span<const double> expert_rate_vph(const Freeway& env);
+  // u: one value per metered ramp -> rate_vph (env units). Call expert_rate_vph first.
+  void rates(const Freeway& env, span<const float> u, span<float> rate_vph) const;
+
+ private:
+  ResidualOptions options_;
+  std::unique_ptr<Alinea> alinea_;
+  std::vector<double> expert_;
+  std::vector<float> buffer_;
+};
+
+}  // namespace lwrl

@@ -1,0 +1,1 @@
+lwrl_test(test_corridor_set SOURCES test_corridor_set.cpp LIBS lwrl_corridors lwrl_envs)

@@ -1,7 +1,7 @@
 // The metering LP (Gomes and Horowitz 2006, section 3) over cell groups and LP steps:
 //   n_g(k+1) = n_g(k) + in_g(k) - f_g(k)                 conservation, in_g = bbar f_{g-1} + sum r
-//   f_g(k) <= vf dt/L n_g(k),  f_g(k) <= F_g dt          sending (free flow) and capacity
-//   in_g(k) <= w dt/L (n_jam - n_g(k)),  in_g(k) <= F_g dt   receiving (congestion)
+//   f_g(k) <= alpha_g n_g(k) + sum_j theta_j r_j(k),  f_g(k) <= F dt   sending and capacity
+//   in_x(k) <= w_x (n_jam - n_g(k)),  in_x(k) <= F_x dt  receiving and capacity per segment x
 //   q_j(k+1) = q_j(k) + d_j(k) - r_j(k),  r_j <= q_j + d_j,  r_j <= R_j dt,  r_j <= c_j dt
 //   r_min <= c_j(decision) <= r_max,  q_j <= queue limit
 //   min sum_k [sum_g n_g(k) + sum_j q_j(k)] - eps sum_k (K - k)/K (flows)  (+ congestion penalty)
@@ -9,8 +9,11 @@
 // applies the diverges: at one node (one cell's off-ramps) 1 - sum beta, and across the nodes
 // inside a group one after another, prod over its cells (1 - sum beta of the cell) (a FIFO
 // diverge: the off-ramp flow is a share of f, so the off-ramp also waits when the mainline
-// cannot receive). Every column has finite bounds the model implies (queues by what can have
-// arrived, densities by jam), so that the solver never meets an unbounded column.
+// cannot receive). A segment is the run of a group's cells from its first cell or from an
+// on-ramp's cell to the next such cell: a ramp counts only against the cells downstream of it
+// (in_x: the flow into segment x), and alpha, theta count a vehicle in the group only for the
+// cells it passes (below). Every column has finite bounds the model implies (queues by what
+// can have arrived, densities by jam), so that the solver never meets an unbounded column.
 #include "agents/optimal/metering_lp.hpp"
 
 #include <algorithm>
@@ -34,6 +37,47 @@ CellFd cell_fd(const Cell& c) {
   const double kc = c.critical_density(), kj = c.jam_density();
   return {c.length_m, c.free_flow_speed_kph, c.capacity_vph_per_lane / (kj - kc),
           c.capacity_vph_per_lane * c.lanes, kj * c.lanes * c.length_m / 1000.0};
+}
+
+// A run of cells of one group entered at its first cell: by the group's mainline inflow (the
+// group's first segment) or by on-ramps (the rest begin at an on-ramp's cell).
+struct LpSegment {
+  int group = 0, first_cell = 0, last_cell = 0;
+  double w_frac = 0;  // slope of its receiving in the group's vehicles (below)
+};
+
+// The segments of every group, in corridor order; last[g]: the index of g's last segment.
+std::vector<LpSegment> segments_of(const std::vector<LpCellGroup>& G, const Scenario& s,
+                                   double lp_dt_s, std::vector<int>& last) {
+  std::vector<LpSegment> out;
+  last.assign(G.size(), 0);
+  for (std::size_t g = 0; g < G.size(); ++g) {
+    std::vector<int> starts{G[g].first_cell};
+    for (const OnRamp& r : s.on_ramps)
+      if (r.cell > G[g].first_cell && r.cell <= G[g].last_cell) starts.push_back(r.cell);
+    std::sort(starts.begin(), starts.end());
+    starts.erase(std::unique(starts.begin(), starts.end()), starts.end());
+    for (std::size_t i = 0; i < starts.size(); ++i) {
+      const int seg_last = i + 1 < starts.size() ? starts[i + 1] - 1 : G[g].last_cell;
+      // Receiving of a segment inside the group: the group's congested branch scaled to the
+      // segment's capacity, F_x dt (n_jam,g - n_g) / (n_jam,g - n_crit,g) with n_crit,g the
+      // cells' critical vehicles summed: never below F_x dt while every cell is in free flow
+      // (the group's own line, w dt / L (n_jam,g - n_g), can be below it where the group's
+      // cells differ). For a group of equal cells it is the group's line.
+      double w_frac = G[g].w_frac;
+      if (i > 0) {
+        double cap = LinearProgram::kInf, crit = 0;
+        for (int c = starts[i]; c <= seg_last; ++c)
+          cap = std::min(cap, cell_fd(s.cells[c]).cap_vph);
+        for (int c = G[g].first_cell; c <= G[g].last_cell; ++c)
+          crit += s.cells[c].critical_density() * s.cells[c].lanes * s.cells[c].length_m / 1000.0;
+        w_frac = cap * lp_dt_s / 3600.0 / (G[g].jam_veh - crit);
+      }
+      out.push_back({static_cast<int>(g), starts[i], seg_last, w_frac});
+    }
+    last[g] = static_cast<int>(out.size()) - 1;
+  }
+  return out;
 }
 
 bool is_multiple(double a, double b) {
@@ -264,20 +308,37 @@ MeteringPlan plan_optimal_metering(const MeteringProblem& p, const MeteringLpOpt
                   : lp.add_col(0, Q_most[k], c);
   }
 
+  std::vector<int> last_segment;
+  const std::vector<LpSegment> segments = segments_of(G, s, dt, last_segment);
+  std::vector<int> segment_of_ramp(J, 0);  // the segment each on-ramp enters
+  for (std::size_t j = 0; j < J; ++j)
+    for (std::size_t sg = 0; sg < segments.size(); ++sg)
+      if (segments[sg].first_cell <= s.on_ramps[j].cell && s.on_ramps[j].cell <= segments[sg].last_cell)
+        segment_of_ramp[j] = static_cast<int>(sg);
+  std::vector<int> first_segment(NG, 0);
+  for (std::size_t g = 1; g < NG; ++g) first_segment[g] = last_segment[g - 1] + 1;
+  // [k][segment]: the segment's capacity row (its entries, for the replay's merge test).
+  struct RowRef {
+    std::size_t first = 0, end = 0;
+    double hi = 0;
+  };
+  std::vector<std::vector<RowRef>> seg_row_k(K), seg_recv_k(K);
   std::vector<std::vector<int>> f_col(K, std::vector<int>(NG)), r_col(K, std::vector<int>(J));
   std::vector<int> u_col(K);
-  std::vector<std::vector<double>> bbar_k(K);
+  std::vector<std::vector<double>> bbar_k(K), alpha_k(K);
   for (int k = 0; k < K; ++k) {
     std::vector<int>& f = f_col[k];
     std::vector<int>& r = r_col[k];
     std::vector<double>& bbar = bbar_k[k];
     bbar.assign(NG, 1.0);
+    seg_row_k[k].resize(segments.size());
+    seg_recv_k[k].resize(segments.size());
     const double reward = -o.flow_weight * (K - k) / K;
     // Off-ramp splits of each group, applied as envs/ctm does (see the top); a group's outflow
     // is capped by its off-ramps' capacity (each takes its share of the group's outflow).
-    // Each cell's capacity per LP step (with the headroom), scaled below for the diverges
-    // before it in its group; a group's capacity is the least of its cells'.
-    std::vector<double> f_cap(NG, LinearProgram::kInf), cell_cap(N), group_cap(NG);
+    // pass[c]: the share of cell c's outflow that stays on the mainline (1 - sum beta of its
+    // node); bbar[g] the product over the group's cells.
+    std::vector<double> f_cap(NG, LinearProgram::kInf), cell_cap(N), pass(N, 1.0);
     for (std::size_t c = 0; c < N; ++c)
       cell_cap[c] = cell_fd(s.cells[c]).cap_vph * h *
                     (s.cells[c].capacity_drop > 0 ? 1.0 - o.capacity_margin : 1.0);
@@ -291,20 +352,58 @@ MeteringPlan plan_optimal_metering(const MeteringProblem& p, const MeteringLpOpt
         const double share = mean_split(s.off_ramps[o].split, k) * bbar[g];
         if (share > 0) f_cap[g] = std::min(f_cap[g], s.off_ramps[o].capacity_vph * h / share);
       }
-      // Flow through the cells after this node is bbar of the group's: their capacity allows
-      // the group that much more (an off-ramp inside a group, not at its end).
-      const double pass = std::max(1.0 - beta_node, 0.0);
-      bbar[g] *= pass;
-      if (cell < G[g].last_cell && pass > 0)
-        for (int c = cell + 1; c <= G[g].last_cell; ++c)
-          cell_cap[c] = std::min(cell_cap[c] / pass, 1e12);
+      pass[cell] *= std::max(1.0 - beta_node, 0.0);
+      bbar[g] *= std::max(1.0 - beta_node, 0.0);
       o1 = o2;
     }
+    // Capacity of a segment (cells x..y of a group, entered at x): flow into x times the pass
+    // shares up to cell c is the flow through c, at most c's capacity.
+    auto segment_cap = [&](int x, int y) {
+      double cap = LinearProgram::kInf, through = 1;
+      for (int c = x; c <= y; ++c) {
+        if (through > 0) cap = std::min(cap, cell_cap[c] / through);
+        through *= pass[c];
+      }
+      return std::min(cap, 1e12);
+    };
+    auto through = [&](int x, int c) {  // share of the flow into cell x that reaches cell c
+      double t = 1;
+      for (int i = x; i < c; ++i) t *= pass[i];
+      return t;
+    };
+    // Sending: in free flow a vehicle stays in group g for the travel time of the cells it
+    // passes, so at steady state n_g = (m tau_a + sum_j r_j tau_j) / dt, with tau_x = sum over
+    // the cells c from x to the group's end of the share of the flow into x that reaches c
+    // times c's travel time (m: the mainline inflow, entering at the first cell a; r_j: an
+    // on-ramp entering at its cell). The sending row f_g <= alpha n_g + sum_j theta_j r_j with
+    // alpha = dt / tau_a and theta_j = 1 - tau_j / tau_a has that steady state: a vehicle that
+    // leaves by an off-ramp inside the group, or enters at a ramp inside it, is not counted
+    // as if it travelled the whole group. (No off-ramp and no ramp inside: alpha = vf dt / L.)
+    auto tau = [&](int x, int last) {
+      double t = 0, share = 1;
+      for (int c = x; c <= last; ++c) {
+        t += share * s.cells[c].length_m / 1000.0 / s.cells[c].free_flow_speed_kph;
+        share *= pass[c];
+      }
+      return t;
+    };
+    std::vector<double>& alpha = alpha_k[k];
+    alpha.assign(NG, 0.0);
+    std::vector<double> theta(J, 0.0);
     for (std::size_t g = 0; g < NG; ++g) {
-      double cap = LinearProgram::kInf;
-      for (int c = G[g].first_cell; c <= G[g].last_cell; ++c) cap = std::min(cap, cell_cap[c]);
-      group_cap[g] = cap;
-      f_cap[g] = std::min(f_cap[g], cap);
+      const double tau_a = tau(G[g].first_cell, G[g].last_cell);
+      alpha[g] = std::min(1.0, tau_a > 0 ? h / tau_a : 1.0);
+      for (std::size_t j = 0; j < J; ++j) {
+        const int cj = s.on_ramps[j].cell;
+        if (group_of[cj] == static_cast<int>(g) && cj > G[g].first_cell && tau_a > 0)
+          theta[j] = std::max(0.0, 1.0 - tau(cj, G[g].last_cell) / tau_a);
+      }
+    }
+    // The group's outflow passed every cell downstream of its last entry.
+    for (std::size_t g = 0; g < NG; ++g) {
+      const LpSegment& last = segments[last_segment[g]];
+      const double t = through(G[g].first_cell, last.first_cell);
+      if (t > 0) f_cap[g] = std::min(f_cap[g], segment_cap(last.first_cell, last.last_cell) / t);
     }
     for (std::size_t g = 0; g < NG; ++g) f[g] = lp.add_col(0, f_cap[g], reward);
     const int fu = u_col[k] = lp.add_col(0, Q_most[k] + d_up[k], reward);
@@ -336,12 +435,44 @@ MeteringPlan plan_optimal_metering(const MeteringProblem& p, const MeteringLpOpt
       lp.add_term(n[k][g], -1);
       lp.add_term(f[g], 1);
       add_inflow(-1);
-      lp.add_row(-inf, 0, {{f[g], 1}, {n[k][g], -G[g].vf_frac}});  // sending
-      lp.add_row_begin(-inf, G[g].w_frac * G[g].jam_veh);          // receiving
-      add_inflow(1);
-      lp.add_term(n[k][g], G[g].w_frac);
-      lp.add_row_begin(-inf, group_cap[g]);                        // capacity of the inflow
-      add_inflow(1);
+      lp.add_row_begin(-inf, 0);  // sending
+      lp.add_term(f[g], 1);
+      lp.add_term(n[k][g], -alpha[g]);
+      for (std::size_t j = 0; j < J; ++j)
+        if (group_of[s.on_ramps[j].cell] == static_cast<int>(g)) lp.add_term(r[j], -theta[j]);
+      // Receiving and capacity of every segment of the group (rather than all its inflow
+      // against the group's receiving and its least capacity): the flow into a segment is the
+      // group's mainline inflow and the on-ramps that enter at or upstream of it, each times
+      // its share that passes the off-ramps in between. Receiving: at most w_x (n_jam,g - n_g)
+      // (the group's own for its first segment; segments_of). Capacity: at most the least
+      // capacity of the segment's cells (scaled for the off-ramps inside it). So a ramp
+      // entering at a cell counts only against the cells downstream of it, as in the CTM.
+      for (int sg = first_segment[g]; sg <= last_segment[g]; ++sg) {
+        const LpSegment& seg = segments[sg];
+        auto add_segment_inflow = [&] {
+          const double t = through(G[g].first_cell, seg.first_cell);
+          if (g == 0) lp.add_term(fu, t);
+          else lp.add_term(f[g - 1], bbar[g - 1] * t);
+          for (std::size_t j = 0; j < J; ++j) {
+            const int cj = s.on_ramps[j].cell;
+            if (group_of[cj] == static_cast<int>(g) && cj <= seg.first_cell)
+              lp.add_term(r[j], through(cj, seg.first_cell));
+          }
+        };
+        RowRef& recv = seg_recv_k[k][sg];
+        recv.hi = seg.w_frac * G[g].jam_veh;
+        recv.first = lp.num_entries();
+        lp.add_row_begin(-inf, recv.hi);  // receiving
+        add_segment_inflow();
+        recv.end = lp.num_entries();
+        lp.add_term(n[k][g], seg.w_frac);  // (after the inflow terms: not in the flow sum)
+        RowRef& row = seg_row_k[k][sg];
+        row.hi = segment_cap(seg.first_cell, seg.last_cell);
+        row.first = lp.num_entries();
+        lp.add_row_begin(-inf, row.hi);  // capacity
+        add_segment_inflow();
+        row.end = lp.num_entries();
+      }
       if (k > 0 && o.congestion_penalty > 0) {  // e >= n - n_crit
         const int e = lp.add_col(0, std::max(0.0, G[g].jam_veh - G[g].critical_veh),
                                  o.congestion_penalty);
@@ -393,18 +524,27 @@ MeteringPlan plan_optimal_metering(const MeteringProblem& p, const MeteringLpOpt
         sending[g] = sol.x[Q[k]] + arrivals(s.mainline_demand_vph, k);
       } else {
         upstream[g] = sol.x[f_col[k][g - 1]];
-        sending[g] = std::min(G[g - 1].vf_frac * sol.x[n[k][g - 1]], G[g - 1].capacity_veh);
+        sending[g] = std::min(alpha_k[k][g - 1] * sol.x[n[k][g - 1]], G[g - 1].capacity_veh);
       }
       inflow[g] = (g == 0 ? 1.0 : bbar_k[k][g - 1]) * upstream[g];
     }
     for (std::size_t j = 0; j < J; ++j) inflow[group_of[s.on_ramps[j].cell]] += sol.x[r_col[k][j]];
+    auto full = [](double flow, double cap) { return flow >= cap - 1e-6 * std::max(1.0, cap); };
     for (std::size_t j = 0; j < J; ++j) {
       const int a = action_of[j];
       if (a < 0) continue;
       const std::size_t g = static_cast<std::size_t>(group_of[s.on_ramps[j].cell]);
-      const double supply =
-          std::min(G[g].w_frac * (G[g].jam_veh - sol.x[n[k][g]]), G[g].capacity_veh);
-      const bool merge_full = inflow[g] >= supply - 1e-6 * std::max(1.0, supply);
+      // Full: the ramp's segment receives all it can, or is at its capacity.
+      auto flow = [&](const RowRef& row) {
+        double v = 0;
+        for (std::size_t e = row.first; e < row.end; ++e)
+          v += lp.entry_value[e] * sol.x[lp.entry_col[e]];
+        return v;
+      };
+      const int sg = segment_of_ramp[j];
+      const RowRef &cap = seg_row_k[k][sg], &recv = seg_recv_k[k][sg];
+      const bool merge_full =
+          full(flow(recv), recv.hi - segments[sg].w_frac * sol.x[n[k][g]]) || full(flow(cap), cap.hi);
       double rate = sol.x[r_col[k][j]] / h;
       if (merge_full && upstream[g] < sending[g])
         rate = upstream[g] > 0 ? rate * sending[g] / upstream[g] : p.r_max_vph[a];

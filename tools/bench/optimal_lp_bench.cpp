@@ -1,8 +1,10 @@
 // optimal_lp_bench [SCENARIO] [--lp-dt S] [--method dual|primal|barrier] [--start-h H] [--hours H]
-// [--penalty P] [--margin M] [--no-drop] [--log]: solves the optimal
+// [--penalty P] [--margin M] [--no-drop] [--fixed-splits] [--log]: solves the optimal
 // metering LP of the freeway env on SCENARIO (default i210e: 12:00-16:00 after the 30 min
 // warm-up, decisions of 32 s, noise-free day), prints its size and times, then replays the plan
 // on the CTM and compares the VHT with the LP's and with NoRM, ALINEA and a fixed rate.
+// --no-drop and --fixed-splits simulate the LP's own CTM: no capacity drop, and unknown split
+// ratios at their free-flow values with on-ramp exits joined to the mainline (as the LP plans).
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
@@ -16,6 +18,7 @@
 #include "core/error.hpp"
 #include "envs/freeway/freeway.hpp"
 #include "envs/scenario/builtin.hpp"
+#include "envs/scenario/free_flow_splits.hpp"
 
 using namespace lwrl;
 
@@ -24,21 +27,24 @@ int main(int argc, char** argv) {
     FreewayConfig fc;
     fc.demand_noise = 0;
     MeteringLpOptions lo;
-    bool no_drop = false;  // the scenario without its capacity drop (the LP's CTM)
+    bool no_drop = false;       // the scenario without its capacity drop (the LP's CTM)
+    bool fixed_splits = false;  // the scenario with the LP's split ratios (free_flow_splits.hpp)
     for (int i = 1; i < argc; ++i) {
       const std::string a = argv[i];
       if (a == "--lp-dt" && i + 1 < argc) lo.lp_dt_s = std::atof(argv[++i]);
       else if (a == "--method" && i + 1 < argc) lo.solver.method = argv[++i];
       else if (a == "--log") lo.solver.log_level = 1;
       else if (a == "--no-drop") no_drop = true;
+      else if (a == "--fixed-splits") fixed_splits = true;
       else if (a == "--start-h" && i + 1 < argc) fc.start_s = 3600 * std::atof(argv[++i]);
       else if (a == "--hours" && i + 1 < argc) fc.duration_s = 3600 * std::atof(argv[++i]);
       else if (a == "--penalty" && i + 1 < argc) lo.congestion_penalty = std::atof(argv[++i]);
       else if (a == "--margin" && i + 1 < argc) lo.capacity_margin = std::atof(argv[++i]);
       else if (!a.empty() && a[0] != '-') fc.scenario = a;
-      else throw InputError("usage: optimal_lp_bench [SCENARIO] [--lp-dt S] [--method M] [--start-h H] [--hours H] [--penalty P] [--margin M] [--no-drop] [--log]");
+      else throw InputError("usage: optimal_lp_bench [SCENARIO] [--lp-dt S] [--method M] [--start-h H] [--hours H] [--penalty P] [--margin M] [--no-drop] [--fixed-splits] [--log]");
     }
     Scenario scenario = resolve_scenario(fc.scenario, fc.scenario_base_dir);
+    if (fixed_splits) scenario = with_free_flow_splits(scenario);
     if (no_drop)
       for (Cell& c : scenario.cells) c.capacity_drop = 0;
     auto env = std::make_unique<Freeway>(fc, scenario);
@@ -52,8 +58,10 @@ int main(int argc, char** argv) {
     std::printf("LP build %.2f s, solve %.2f s (%s)\n", p.build_s, p.solve_s,
                 lo.solver.method.c_str());
     const double replay = run_episode(*env, optimal, 0).metrics.vht();
+    const double replay_queue = env->ctm().totals().veh_s_queue / 3600.0;
     std::printf("VHT: LP %.1f, replayed on the CTM %.1f veh.h, gap %+.3f %%\n", p.lp_vht, replay,
                 100.0 * (replay - p.lp_vht) / p.lp_vht);
+    std::printf("VHT in the queues: LP %.1f, replay %.1f veh.h\n", p.lp_vht_queue, replay_queue);
     const Config none = Config::from_string("{}");
     for (const std::string name : {"norm", "alinea", "fixed"}) {
       auto c = make_controller(name, none, *env);

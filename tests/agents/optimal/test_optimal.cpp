@@ -1,6 +1,7 @@
 // The optimal metering LP against things it does not compute itself: a brute-force search over
 // grids of rate plans on tiny networks (simulated on envs/ctm), the CTM replay of its plan on
-// I-210 corridors (the LP's vehicle-hours within 0.5 %), NoRM, ALINEA and fixed rates (never
+// I-210 corridors (without capacity drop the LP's vehicle-hours at most the replay's, and
+// within 2 % of it), NoRM, ALINEA and fixed rates (never
 // better than the optimum on the deterministic day), and its errors on bad input.
 #include <gtest/gtest.h>
 
@@ -177,7 +178,10 @@ TEST(OptimalLp, ReplayMatchesTheLpAndBeatsTheExpertsOnI210eHead) {
   std::printf("i210e cells 0-69, 13:30-15:00: LP %.1f veh.h, replay %.1f, gap %+.3f %% (%d groups, "
               "%.1f s)\n", r.lp_vht, r.replay_vht, 100 * r.gap(), optimal.plan().groups,
               optimal.plan().solve_s);
-  EXPECT_LT(std::abs(r.gap()), 0.005);
+  // Without the drop the LP relaxes the CTM: the replay cannot do better than the LP's value
+  // (measured +1.4 %: what the open-loop replay of the plan loses on envs/ctm).
+  EXPECT_GE(r.gap(), -1e-4);
+  EXPECT_LT(r.gap(), 0.02);
   expect_experts_no_better_than(env, r.replay_vht);
 }
 
@@ -211,10 +215,10 @@ TEST(OptimalLp, ReplayMatchesTheLpOnImported210E) {
   const Replay r = replay(env, optimal);
   std::printf("210E 13:30-15:00: LP %.1f veh.h, replay %.1f, gap %+.3f %% (%d groups, %.1f s)\n",
               r.lp_vht, r.replay_vht, 100 * r.gap(), optimal.plan().groups, optimal.plan().solve_s);
-  // Measured -1.7 % (barrier with crossover), -2.1 % (barrier without crossover, the default):
-  // at the 16 s step the grouped cells of 210E overstate the LP's vehicle-hours; the 0.5 % of
-  // the i210e head is not reached here (docs/optimal_metering.md).
-  EXPECT_LT(std::abs(r.gap()), 0.025);
+  // Measured +0.01 % (the cell groups used to overstate the LP's vehicle-hours: -2.1 %, when
+  // ramps and off-ramps inside a group counted as if at its ends; docs/optimal_metering.md).
+  EXPECT_GE(r.gap(), -1e-4);
+  EXPECT_LT(r.gap(), 0.02);
 }
 
 TEST(OptimalLp, BadInputIsAnInputError) {

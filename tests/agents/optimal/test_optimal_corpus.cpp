@@ -61,10 +61,8 @@ void plan_and_check(const Scenario& s, const FreewayConfig& c, double lp_dt_s,
               groups, steps, lp, vht, n, solve_s, has_drop(s) ? " [drop]" : "", spilled);
   EXPECT_TRUE(std::isfinite(vht)) << what;
   EXPECT_TRUE(std::isfinite(lp) && lp > 0) << what;
-  // Not checked: LP <= NoRM. At the 32 s step of this test (cell groups of several cells) the
-  // LP counts an on-ramp inside a group against the least capacity of the whole group, which
-  // over-restricts it; on I-80, the 2009 and 2015 I-210 files, I-15 S and the 210E day its
-  // value lies above NoRM's (docs/optimal_metering.md), so it is no relaxation there.
+  // Not checked here: LP <= NoRM (test_lp_relaxation checks it without capacity drop). At
+  // this 32 s step it holds on every corridor but I-80 (docs/optimal_metering.md).
 }
 
 }  // namespace

@@ -10,6 +10,7 @@ struct TrafficMetrics {
   double vmt = 0.0;            // veh.mi travelled on the freeway cells
   double delay = 0.0;          // veh.h beyond free-flow travel time (mainline + queues)
   double duration_h = 0.0;     // simulated time covered
+  double max_queue_veh = 0.0;  // the longest queue of any one on-ramp at a decision so far
   // The state now (not accumulated): vehicles on the mainline and in the on-ramp queues, and
   // the vehicles that have left the network so far.
   double vehicles_mainline = 0.0;

@@ -71,7 +71,7 @@ std::vector<ComparisonRow> compare(const std::vector<Evaluation>& evals) {
   for (const auto& e : evals) {
     ComparisonRow r;
     r.label = e.label;
-    std::vector<double> ret, vht, vmt, speed, delay, queue;
+    std::vector<double> ret, vht, vmt, speed, delay, queue, max_queue;
     for (const auto& ep : e.episodes) {
       ret.push_back(ep.total_return);
       if (ep.metrics.valid) {
@@ -81,6 +81,7 @@ std::vector<ComparisonRow> compare(const std::vector<Evaluation>& evals) {
         speed.push_back(ep.metrics.avg_speed_mph());
         delay.push_back(ep.metrics.delay);
         queue.push_back(ep.metrics.vht_queue);
+        max_queue.push_back(ep.metrics.max_queue_veh);
       }
     }
     r.ret = interval95(ret);
@@ -90,6 +91,7 @@ std::vector<ComparisonRow> compare(const std::vector<Evaluation>& evals) {
       r.speed = interval95(speed);
       r.delay = interval95(delay);
       r.queue_vht = interval95(queue);
+      r.max_queue = interval95(max_queue);
     }
     rows.push_back(r);
   }
@@ -140,16 +142,19 @@ std::string format_table(const std::vector<ComparisonRow>& rows) {
   char line[512];
   const bool traffic = !rows.empty() && rows.front().traffic;
   if (traffic) {
-    std::snprintf(line, sizeof line, "%-14s %20s %22s %16s %18s %16s %9s %16s %9s %8s %8s %20s\n",
-                  "approach", "veh.hr (lower)", "veh.mi (higher)", "speed mph", "delay veh.hr",
-                  "queue veh.hr", "dVHT%", "paired dVHT%", "dVMT%", "ALINEA%", "Bound%",
-                  "return");
+    std::snprintf(line, sizeof line,
+                  "%-14s %20s %22s %16s %18s %16s %15s %9s %16s %9s %8s %8s %20s\n", "approach",
+                  "veh.hr (lower)", "veh.mi (higher)", "speed mph", "delay veh.hr",
+                  "queue veh.hr", "max queue veh", "dVHT%", "paired dVHT%", "dVMT%", "ALINEA%",
+                  "Bound%", "return");
     os << line;
     for (const auto& r : rows) {
-      std::snprintf(line, sizeof line, "%-14s %20s %22s %16s %18s %16s %9s %16s %9s %8s %8s %20s\n",
+      std::snprintf(line, sizeof line,
+                    "%-14s %20s %22s %16s %18s %16s %15s %9s %16s %9s %8s %8s %20s\n",
                     r.label.c_str(), fmt_interval(r.vht, 0).c_str(),
                     fmt_interval(r.vmt, 0).c_str(), fmt_interval(r.speed, 2).c_str(),
                     fmt_interval(r.delay, 0).c_str(), fmt_interval(r.queue_vht, 0).c_str(),
+                    fmt(r.max_queue.mean, 0).c_str(),
                     fmt(r.vht_change_pct, 2).c_str(),
                     fmt_interval(r.vht_change_paired, 2).c_str(),
                     fmt(r.vmt_change_pct, 2).c_str(),
@@ -172,14 +177,15 @@ std::string format_table(const std::vector<ComparisonRow>& rows) {
 std::string format_markdown(const std::vector<ComparisonRow>& rows) {
   std::ostringstream os;
   os << "| approach | veh.hr (lower better) | veh.mi (higher better) | speed (mph) | delay "
-        "(veh.hr) | ramp-queue veh.hr | dVHT vs NoRM | paired dVHT per day | dVMT vs NoRM | share "
-        "of ALINEA's VHT gain | share of the bound's VHT gain | return |\n"
-     << "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+        "(veh.hr) | ramp-queue veh.hr | longest ramp queue (veh) | dVHT vs NoRM | paired dVHT "
+        "per day | dVMT vs NoRM | share of ALINEA's VHT gain | share of the bound's VHT gain | "
+        "return |\n"
+     << "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& r : rows) {
     os << "| " << r.label << " | " << fmt_interval(r.vht, 0) << " | "
        << fmt_interval(r.vmt, 0) << " | " << fmt_interval(r.speed, 2) << " | "
        << fmt_interval(r.delay, 0) << " | " << fmt_interval(r.queue_vht, 0) << " | "
-       << fmt(r.vht_change_pct, 2) << " % | "
+       << fmt(r.max_queue.mean, 0) << " | " << fmt(r.vht_change_pct, 2) << " % | "
        << fmt_interval(r.vht_change_paired, 2) << " % | "
        << fmt(r.vmt_change_pct, 2) << " % | " << fmt(100.0 * r.share_of_alinea_vht, 0)
        << " % | " << pct(r.share_of_bound_vht) << " | "
@@ -193,7 +199,7 @@ void write_comparison_csv(const std::vector<ComparisonRow>& rows, const std::str
       "approach,return_mean,return_ci95,vht_mean,vht_ci95,vmt_mean,vmt_ci95,speed_mean,"
       "speed_ci95,delay_mean,delay_ci95,vht_change_pct,vht_change_paired_mean,"
       "vht_change_paired_ci95,vmt_change_pct,share_of_alinea_vht,"
-      "share_of_alinea_vmt,share_of_bound_vht,queue_vht_mean,queue_vht_ci95\n";
+      "share_of_alinea_vmt,share_of_bound_vht,queue_vht_mean,queue_vht_ci95,max_queue_veh_mean\n";
   for (const auto& r : rows) {
     out += r.label;
     for (double v : {r.ret.mean, r.ret.half_width, r.vht.mean, r.vht.half_width, r.vmt.mean,
@@ -201,7 +207,7 @@ void write_comparison_csv(const std::vector<ComparisonRow>& rows, const std::str
                      r.delay.half_width, r.vht_change_pct, r.vht_change_paired.mean,
                      r.vht_change_paired.half_width, r.vmt_change_pct,
                      r.share_of_alinea_vht, r.share_of_alinea_vmt, r.share_of_bound_vht,
-                     r.queue_vht.mean, r.queue_vht.half_width})
+                     r.queue_vht.mean, r.queue_vht.half_width, r.max_queue.mean})
       out += "," + format_number(v);
     out += "\n";
   }

@@ -31,6 +31,7 @@ struct ComparisonRow {
   std::string label;
   Interval ret, vht{NAN, NAN}, vmt{NAN, NAN}, speed{NAN, NAN}, delay{NAN, NAN};
   Interval queue_vht{NAN, NAN};  // veh.h in the ramp queues
+  Interval max_queue{NAN, NAN};  // the longest ramp queue of each day (veh)
   bool traffic = false;
   double vht_change_pct = NAN, vmt_change_pct = NAN;  // against NoRM
   Interval vht_change_paired{NAN, NAN};  // % per evaluation day against NoRM, paired

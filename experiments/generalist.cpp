@@ -64,7 +64,8 @@ class CorridorSetController : public Controller {
   void act(const Env& env, span<const float>, span<float> action) override {
     const auto* f = dynamic_cast<const Freeway*>(&env);
     if (!f) throw InputError(label_ + ": a corridor-set policy meters a freeway env");
-    features_.write(*f, metering_.expert_rate_vph(*f), obs_);
+    const span<const double> expert = metering_.expert_rate_vph(*f);
+    features_.write(*f, expert, metering_.acting(), obs_);
     torch::NoGradGuard g;
     const torch::Tensor o = torch::from_blob(obs_.data(), {1, spec_.observation.shape[0],
                                                            spec_.observation.shape[1]});
@@ -99,7 +100,7 @@ CorridorSetRun load_corridor_set_run(const std::string& run_dir) {
   r.name = c.get<std::string>("name", std::filesystem::path(run_dir).filename().string());
   r.policy_config = PolicyConfig::read(c.optional_section("policy"));
   r.metering.control = env.choice("control", r.metering.control, {"residual", "absolute"});
-  r.metering.residual_scale = env.get<double>("residual_scale", r.metering.residual_scale);
+  r.metering.residual_vph = env.get<double>("residual_vph", r.metering.residual_vph);
   // Runs from before the gate existed did not have it.
   r.metering.gate = env.get<bool>("gate", false);
   const RunDir run{run_dir};

@@ -9,6 +9,7 @@
 #include "core/episode.hpp"
 #include "core/error.hpp"
 #include "core/log.hpp"
+#include "envs/freeway/freeway.hpp"
 #include "experiments/generalist.hpp"
 #include "experiments/policy_controller.hpp"
 #include "experiments/run_dir.hpp"
@@ -48,8 +49,10 @@ std::unique_ptr<Controller> load_run_controller(const std::string& run_dir,
   const RunDir run{run_dir};
   if (!fs::exists(run.config()))
     throw InputError(run_dir + ": not a run directory (no config.yaml)");
-  if (is_corridor_set_run(run_dir))  // a generalist: runs on any freeway corridor as it is
-    return corridor_set_controller(run_dir, *target.eval_env_factory(), label);
+  if (is_corridor_set_run(run_dir)) {  // a generalist: runs on any freeway corridor as it is
+    const auto env = target.eval_env_factory();
+    if (dynamic_cast<const Freeway*>(env.get())) return corridor_set_controller(run_dir, *env, label);
+  }
   const Experiment source = Experiment::load(run.config());
   const std::string name = label.empty() ? source.name : label;
   const auto src_env = source.env_factory();

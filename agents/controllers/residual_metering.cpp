@@ -25,7 +25,12 @@ ResidualMetering::~ResidualMetering() = default;
 span<const double> ResidualMetering::expert_rate_vph(const Freeway& env) {
   if (!alinea_) return {};
   alinea_->act(env, {}, buffer_);
-  for (std::size_t a = 0; a < expert_.size(); ++a) expert_[a] = buffer_[a];
+  const Box& box = env.spec().action;
+  if (options_.gate) acting_.resize(expert_.size());
+  for (std::size_t a = 0; a < expert_.size(); ++a) {
+    expert_[a] = buffer_[a];
+    if (options_.gate) acting_[a] = expert_[a] < box.high[a];
+  }
   return expert_;
 }
 
@@ -38,7 +43,7 @@ void ResidualMetering::rates(const Freeway& env, span<const float> u, span<float
       rate_vph[a] = static_cast<float>(hi);
       continue;
     }
-    const double r = alinea_ ? expert_[a] * std::exp2(options_.residual_scale * ua)
+    const double r = alinea_ ? expert_[a] + ua * options_.residual_vph
                              : lo + 0.5 * (ua + 1.0) * (hi - lo);
     rate_vph[a] = static_cast<float>(std::clamp(r, lo, hi));
   }

@@ -66,6 +66,15 @@ CorridorSetConfig CorridorSetConfig::read(const Config& env, const std::string& 
   for (int k = 0; k < count; ++k)
     add(Config::from_string("scenario: generated:" + std::to_string(first + k),
                             env.file() + " (env.generated, corridor " + std::to_string(k) + ")"));
+  // Corridors left out by their scenario (a leave-one-out run: --set 'env.exclude=[NAME]').
+  for (const std::string& name : env.get<std::vector<std::string>>("exclude", {})) {
+    const auto before = c.corridors.size();
+    c.corridors.erase(std::remove_if(c.corridors.begin(), c.corridors.end(),
+                                     [&](const FreewaySection& s) { return s.config.scenario == name; }),
+                      c.corridors.end());
+    if (c.corridors.size() == before)
+      env.fail("exclude", "no corridor of the set has scenario \"" + name + "\"");
+  }
   if (c.corridors.empty())
     env.fail("corridors", "expected at least one corridor (a list of freeway env sections, "
                           "e.g. [{scenario: i210e}], or env.generated.count > 0)");
@@ -75,8 +84,7 @@ CorridorSetConfig CorridorSetConfig::read(const Config& env, const std::string& 
   c.demand_scale_min = scale[0];
   c.demand_scale_max = scale[1];
   c.metering.control = env.choice("control", c.metering.control, {"residual", "absolute"});
-  c.metering.residual_scale =
-      env.get<double>("residual_scale", c.metering.residual_scale, between(0, 4));
+  c.metering.residual_vph = env.get<double>("residual_vph", c.metering.residual_vph, positive());
   c.metering.gate = env.get<bool>("gate", c.metering.gate);
   c.pad_cells = env.get<int>("pad_cells", c.pad_cells, between(0, 100000));
   return c;
@@ -96,7 +104,7 @@ EnvSpec corridor_set_spec(int cells, int horizon, double decision_dt_s) {
   spec.decision_dt_s = decision_dt_s;
   for (int i = 0; i < cells; ++i) spec.controlled_cells.push_back(i);
   spec.cell_valid_feature = kValidFeature;
-  spec.action_mask_feature = kMeteredFeature;
+  spec.action_mask_feature = kActingFeature;
   return spec;
 }
 
@@ -142,7 +150,8 @@ void CorridorSet::write_obs(span<float> obs) {
   if (obs.empty()) return;
   Member& m = *members_[current_];
   std::fill(obs.begin(), obs.end(), 0.f);  // padding cells
-  m.features.write(m.env, m.metering.expert_rate_vph(m.env), obs);
+  const span<const double> expert = m.metering.expert_rate_vph(m.env);
+  m.features.write(m.env, expert, m.metering.acting(), obs);
 }
 
 void CorridorSet::reset(uint64_t seed, span<float> obs) {

@@ -40,7 +40,7 @@ CorridorFeatures::CorridorFeatures(const Freeway& env) {
 }
 
 void CorridorFeatures::write(const Freeway& env, span<const double> expert_rate_vph,
-                             span<float> out) const {
+                             span<const uint8_t> acting, span<float> out) const {
   const Scenario& s = env.scenario();
   const Ctm& ctm = env.ctm();
   const std::size_t C = ncrit_inv_.size(), F = kCorridorFeatures;
@@ -77,6 +77,11 @@ void CorridorFeatures::write(const Freeway& env, span<const double> expert_rate_
     }
   }
   for (std::size_t i = 0; i < C; ++i) out[i * F + 6] = std::log1p(out[i * F + 6]);
+  if (!acting.empty()) {  // a cell acts when one of its metered ramps does
+    for (std::size_t i = 0; i < C; ++i) out[i * F + 5] = 0.f;
+    for (std::size_t a = 0; a < acting.size(); ++a)
+      if (acting[a]) out[static_cast<std::size_t>(s.on_ramps[env.metered_ramps()[a]].cell) * F + 5] = 1.f;
+  }
   for (std::size_t a = 0; a < expert_rate_vph.size(); ++a) {  // over the ramp's demand
     const int j = env.metered_ramps()[a];
     const double demand = std::max(s.on_ramps[j].demand_vph.at(t) * factor[1 + j], 60.0);

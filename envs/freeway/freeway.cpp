@@ -178,6 +178,7 @@ void Freeway::reset(uint64_t seed, span<float> obs) {
   advance(warmup_s_, false);  // warm-up without metering
   start_totals_ = ctm_.totals();
   steps_ = 0;
+  max_queue_veh_ = 0;
   std::fill(applied_.begin(), applied_.end(), 0.0);
   write_obs(obs);
 }
@@ -198,6 +199,7 @@ StepResult Freeway::step(span<const float> action, span<float> obs) {
               ((now.veh_s_mainline - before.veh_s_mainline) + (now.veh_s_queue - before.veh_s_queue)) /
               3600.0;
   ++steps_;
+  for (double q : ctm_.queues()) max_queue_veh_ = std::max(max_queue_veh_, q);
   write_obs(obs);
   StepResult r;
   r.reward = reward / config_.reward_scale;
@@ -235,6 +237,7 @@ TrafficMetrics Freeway::metrics() const {
   m.vmt = (t.veh_m - s.veh_m) / kMetersPerMile;
   m.delay = m.vht_mainline - (t.veh_s_free_flow - s.veh_s_free_flow) / 3600.0 + m.vht_queue;
   m.duration_h = steps_ * config_.decision_dt_s / 3600.0;
+  m.max_queue_veh = max_queue_veh_;
   m.vehicles_mainline = ctm_.vehicles_on_cells();
   m.vehicles_queue = ctm_.vehicles_in_queues();
   m.vehicles_out = t.exited_veh() - s.exited_veh();

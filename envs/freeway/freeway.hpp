@@ -101,6 +101,7 @@ class Freeway : public Env {
   CtmTotals start_totals_;
   double t_s_ = 0;
   double demand_scale_ = 1;
+  double max_queue_veh_ = 0;  // over the control period's decisions
   double warmup_s_ = FreewayConfig::kDefaultWarmup_s;
   bool from_initial_ = false;   // reset() starts from scenario_.initial_vehicles
   std::string initial_note_;

@@ -21,7 +21,7 @@ env:
   demand_noise: 0.02
   reward: outflow_minus_vht
   control: residual           # u = 0 is ALINEA
-  residual_scale: 1.0         # u = +-1: ALINEA's rate doubled or halved
+  residual_vph: 900           # u = +-1: ALINEA's rate +- 900 veh/h
   gate: true                  # where ALINEA leaves a ramp open, it stays open
 policy:
   network: conv
@@ -40,7 +40,7 @@ algo:
   discount: 0.99
   gae_lambda: 0.95
   learning_rate: 0.0003
-  target_kl: 0.02       # stop the epochs early: corridors differ from batch to batch
+  target_kl: 0.02       # stop the epochs early: the corridors differ from batch to batch
   epochs: 5
   minibatches: 16
   clip_range: 0.2

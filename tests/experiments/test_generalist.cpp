@@ -40,7 +40,7 @@ torch::Tensor corridor_obs(int64_t rows, int cells, int padded) {
   torch::Tensor x = torch::zeros({rows, padded, F});
   x.narrow(1, 0, cells).uniform_(0.0, 2.0);
   x.narrow(1, 0, cells).select(2, kValidFeature).fill_(1.0);
-  torch::Tensor m = x.narrow(1, 0, cells).select(2, kMeteredFeature);
+  torch::Tensor m = x.narrow(1, 0, cells).select(2, kActingFeature);
   m.zero_();
   for (int i = 1; i < cells; i += 3) m.select(1, i).fill_(1.0);
   return x;
@@ -55,7 +55,7 @@ TEST(ActionMask, LeavesIgnoredElementsOutOfTheDistribution) {
   const torch::Tensor obs = corridor_obs(4, 9, 12);
   const GaussianDist d = p->dist(obs);
   ASSERT_TRUE(d.mask.defined());
-  const torch::Tensor live = obs.select(2, kMeteredFeature);  // [4, 12]: cells 1, 4, 7
+  const torch::Tensor live = obs.select(2, kActingFeature);  // [4, 12]: cells 1, 4, 7
   EXPECT_TRUE(torch::equal(d.mask, live));
   torch::Tensor a = torch::randn({4, 12});
   torch::Tensor b = a.clone();

@@ -59,7 +59,7 @@ TEST(CorridorFeatures, AreTheCellsOwnUnitsOfTheSimulatorState) {
   std::vector<float> x(env.scenario().cells.size() * F, -1.f);
   std::vector<double> expert(env.spec().act_size(), 0.0);
   expert[0] = env.spec().action.low[0] + 0.25 * (env.spec().action.high[0] - env.spec().action.low[0]);
-  features.write(env, expert, x);
+  features.write(env, expert, {}, x);
   const Ctm& ctm = env.ctm();
   const Scenario& s = env.scenario();
   bool saw_congested = false;
@@ -110,7 +110,7 @@ TEST(CorridorFeatures, CapacityIsRelativeToTheMedianCell) {
   env.reset(0, none);
   CorridorFeatures features(env);
   std::vector<float> x(30 * F);
-  features.write(env, {}, x);
+  features.write(env, {}, {}, x);
   // 20 of 30 cells keep 5 lanes: the median; the dropped cells have 4/5 of it.
   EXPECT_NEAR(x[0 * F + 3], 1.0, 1e-6);
   EXPECT_NEAR(x[25 * F + 3], 0.8, 1e-6);
@@ -151,8 +151,8 @@ TEST(ResidualMetering, ActionsMapToTheRateBox) {
   }
   const Box& box = env.spec().action;
   const std::size_t A = box.low.size();
-  ResidualMetering residual(ResidualOptions{"residual", 1.0, false}, env);
-  ResidualMetering gated(ResidualOptions{"residual", 1.0, true}, env);
+  ResidualMetering residual(ResidualOptions{"residual", 600, false}, env);
+  ResidualMetering gated(ResidualOptions{"residual", 600, true}, env);
   const span<const double> expert = residual.expert_rate_vph(env);
   gated.expert_rate_vph(env);
   std::vector<float> u(A, -0.5f), rate(A), gated_rate(A);
@@ -161,20 +161,34 @@ TEST(ResidualMetering, ActionsMapToTheRateBox) {
   int open = 0, held = 0;
   for (std::size_t j = 0; j < A; ++j) {
     const double lo = box.low[j], hi = box.high[j];
-    // ALINEA's rate times 2^-0.5, inside the box.
-    EXPECT_NEAR(rate[j], std::clamp(expert[j] / std::sqrt(2.0), lo, hi), 1e-3);
+    // ALINEA's rate - 0.5 x 600 veh/h, inside the box.
+    EXPECT_NEAR(rate[j], std::clamp(expert[j] - 300.0, lo, hi), 1e-3);
     // The gate keeps a ramp that ALINEA leaves open (at the top of the box) open.
+    ASSERT_EQ(gated.acting().size(), A);
     if (expert[j] >= hi) {
       ++open;
       EXPECT_FLOAT_EQ(gated_rate[j], hi);
+      EXPECT_EQ(gated.acting()[j], 0);
     } else {
       ++held;
       EXPECT_FLOAT_EQ(gated_rate[j], rate[j]);
+      EXPECT_EQ(gated.acting()[j], 1);
     }
   }
   EXPECT_GT(open, 0) << "the test state should have ramps ALINEA leaves open";
   EXPECT_GT(held, 0) << "and ramps ALINEA meters";
-  ResidualMetering absolute(ResidualOptions{"absolute", 1.0}, env);
+  // The features mark the acting ramps only: the action mask of the corridor set.
+  CorridorFeatures features(env);
+  std::vector<float> x(env.scenario().cells.size() * F);
+  features.write(env, expert, gated.acting(), x);
+  for (std::size_t j = 0; j < A; ++j) {
+    const int cell = env.scenario().on_ramps[env.metered_ramps()[j]].cell;
+    bool any = false;  // another acting ramp of the same cell
+    for (std::size_t k = 0; k < A; ++k)
+      any = any || (gated.acting()[k] && env.scenario().on_ramps[env.metered_ramps()[k]].cell == cell);
+    EXPECT_EQ(x[cell * F + kActingFeature], any ? 1.f : 0.f);
+  }
+  ResidualMetering absolute(ResidualOptions{"absolute", 600}, env);
   EXPECT_TRUE(absolute.expert_rate_vph(env).empty());
   std::vector<float> lo(A, -1.f), hi(A, 1.f), mid(A, 0.f);
   absolute.rates(env, lo, rate);
@@ -203,7 +217,7 @@ TEST(CorridorSet, PadsTheShorterCorridorAndDrawsBothBySeed) {
   EXPECT_EQ(s.observation.shape, (std::vector<int64_t>{70, F}));
   EXPECT_EQ(s.action.shape, (std::vector<int64_t>{70}));
   EXPECT_EQ(s.cell_valid_feature, kValidFeature);
-  EXPECT_EQ(s.action_mask_feature, kMeteredFeature);
+  EXPECT_EQ(s.action_mask_feature, kActingFeature);
   std::vector<float> obs(s.obs_size());
   int drawn[2] = {0, 0};
   for (uint64_t seed = 0; seed < 40; ++seed) {
@@ -247,7 +261,7 @@ TEST(CorridorSet, ActsOnlyAtMeteredCellsAndMatchesTheFreewayRun) {
   Alinea alinea(AlineaOptions{}, plain);
   std::vector<float> ux(70, 0.f), uy(70, 0.f), rate(plain.spec().act_size());
   for (int i = 0; i < 70; ++i)
-    if (oy[i * F + kMeteredFeature] == 0.f) uy[i] = (i % 2) ? 1.f : -1.f;
+    if (oy[i * F + kActingFeature] == 0.f) uy[i] = (i % 2) ? 1.f : -1.f;
   for (int k = 0; k < x.spec().horizon; ++k) {
     alinea.act(plain, none, rate);
     const StepResult rp = plain.step(rate, none);
@@ -277,6 +291,8 @@ TEST(CorridorSet, ConfigurationErrorsNameTheKey) {
   fails("corridors:\n  - {scenario: i210e}\ndemand_scale: [1.2, 0.8]\n", "demand_scale");
   fails("corridors:\n  - {scenario: i210e}\ncontrol: sometimes\n", "control");
   fails("corridors:\n  - {scenario: i210e}\npad_cells: 10\n", "pad_cells");
+  fails("corridors:\n  - {scenario: i210e}\nexclude: [i210f]\n", "exclude");
+  fails("corridors:\n  - {scenario: i210e}\nexclude: [i210e]\n", "at least one corridor");
   // A whole-set default applies to every corridor; a corridor's own start_s is its own.
   const Config ok = Config::from_string(
       base + "corridors:\n  - {scenario: i210e}\n  - {scenario: i210e, start_s: 46800}\n"

@@ -3,6 +3,7 @@
 // corridor stepped by hand, metrics over the control period, seeding, config checks.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -240,4 +241,19 @@ TEST(Freeway, WarmUpFromTheScenarioDayStartAndInitialVehicles) {
   Freeway fixed(c, s);
   EXPECT_DOUBLE_EQ(fixed.warmup_s(), 600);
   EXPECT_FALSE(fixed.starts_from_initial_vehicles());
+}
+
+TEST(Freeway, LongestQueueIsTheLargestRampQueueAtADecision) {
+  Freeway env(short_config(), builtin_i210e());
+  std::vector<float> obs(env.spec().obs_size()), act(env.spec().act_size(), 200.f);
+  env.reset(4, obs);
+  double longest = 0;
+  for (int k = 0; k < env.spec().horizon; ++k) {
+    env.step(act, obs);
+    for (double q : env.ctm().queues()) longest = std::max(longest, q);
+  }
+  EXPECT_GT(longest, 10.0);  // metered at 200 veh/h, the queues grow
+  EXPECT_DOUBLE_EQ(env.metrics().max_queue_veh, longest);
+  env.reset(4, obs);  // a new day starts from no longest queue
+  EXPECT_DOUBLE_EQ(env.metrics().max_queue_veh, 0.0);
 }

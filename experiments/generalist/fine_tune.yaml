@@ -1,0 +1,49 @@
+# Fine-tuning the shipped generalist on one corridor (docs/generalist.md):
+#   tools/run.sh experiments/generalist/fine_tune.yaml --set 'env.corridors=[{scenario: FILE.xml}]'
+# The corridor is a set of one (the generalist's observation and residual control on ALINEA);
+# every ramp gets its own head, started from the generalist's shared head and tied to it by
+# Mutual Weight Regularization (paper, "Mutual Weight Regularization"). Evaluate on the plain
+# corridor: lwrl compare experiments/generalist/corridor.yaml --set env.scenario=FILE.xml
+#   --run G=models/generalist --run FT=runs/generalist_fine_tune/0
+name: generalist_fine_tune
+seed: 0
+env:
+  type: corridors
+  corridors: [{scenario: i210e}]
+  demand_noise: 0.02
+  reward: outflow_minus_vht
+  control: residual
+  residual_vph: 900           # u = +-1: ALINEA's rate +- 900 veh/h
+  gate: true
+policy:
+  network: conv
+  channels: [16, 16, 8]
+  kernels: [5, 5, 5]
+  heads: mwr
+  mwr_alpha: 1.0
+  per_ramp_log_std: true
+  obs_norm: feature
+  init_log_std: -1.5
+baseline:
+  type: value_net
+  hidden: [64, 64]
+  epochs: 10
+algo:
+  name: ppo_clip
+  discount: 0.99
+  gae_lambda: 0.95
+  learning_rate: 0.0003
+  target_kl: 0.02
+  epochs: 5
+  minibatches: 16
+  clip_range: 0.2
+  ratio: per_action
+train:
+  init: models/generalist
+  iterations: 60
+  batch_size: 3600
+  num_envs: 8
+  env_threads: 1
+  ranks: auto
+eval:
+  episodes: 5

@@ -1,0 +1,72 @@
+#!/usr/bin/env bash
+# Leave-one-corridor-out evaluation of the generalist (docs/generalist.md): for each corridor of
+# experiments/generalist/generalist.yaml (the built-in i210e and the corpus freeway files),
+# train a generalist without it, then evaluate it there zero-shot against NoRM and ALINEA over
+# 5 noisy days (experiments/generalist/corridor.yaml). Two trainings run side by side, one rank
+# thread each. The table (tools/generalist_table.py) goes to stdout and to OUT/loo.md.
+#   tools/generalist_loo.sh [--iterations N] [--seeds "0 1"] [--out runs/loo] [--only TAG ...]
+# Needs $LWRL_BEATS_DIR with the corpus/ folder.
+set -euo pipefail
+here=$(cd "$(dirname "$0")/.." && pwd)
+lwrl=${LWRL_CLI:-$here/build/tools/lwrl/lwrl}
+py=${PYTHON:-/usr/bin/python3}
+iterations=100
+seeds="0"
+out=runs/loo
+only=()
+while [[ $# -gt 0 ]]; do
+  case "$1" in
+    --iterations) iterations=$2; shift 2 ;;
+    --seeds) seeds=$2; shift 2 ;;
+    --out) out=$2; shift 2 ;;
+    --only) only+=("$2"); shift 2 ;;
+    -h|--help) sed -n '2,9p' "$0"; exit 0 ;;
+    *) echo "generalist_loo: unknown argument $1" >&2; exit 2 ;;
+  esac
+done
+[[ -x "$lwrl" ]] || { echo "generalist_loo: $lwrl not built (run tools/test.sh)" >&2; exit 2; }
+exp=$here/experiments/generalist/generalist.yaml
+eval_exp=$here/experiments/generalist/corridor.yaml
+# tag | scenario | extra --set for the evaluation (the corridor's own start_s)
+corridors=(
+  "i210e|i210e|"
+  "i680n|beats:corpus/ggomes__L0-planning__config__680N_+HOV+Aux_2013__680N_hov_aux_sr.xml|"
+  "i210e_2015|beats:corpus/felixmeziere__autoCalibrationProject__config__210E_joined_frmode.xml|"
+  "i15s|beats:corpus/ggomes__lp-ramp-metering__data__config__15S_vx13_d_adjointrm.xml|env.start_s=18000"
+  "i680s|beats:corpus/relteq__simx__public__examples__680S_101115_HOV_20percent.xml|"
+  "i210_134_2009|beats:corpus/relteq__beats__data__config___scenario_2009_02_12.xml|"
+  "i80e|beats:corpus/relteq__beats__util__verification__conf__I80_sirius.xml|"
+)
+selected() {
+  [[ ${#only[@]} -eq 0 ]] && return 0
+  local t; for t in "${only[@]}"; do [[ $t == "$1" ]] && return 0; done; return 1
+}
+mkdir -p "$out"
+jobs_running() { jobs -rp | wc -l; }
+for seed in $seeds; do
+  for entry in "${corridors[@]}"; do
+    IFS='|' read -r tag scenario _ <<<"$entry"
+    selected "$tag" || continue
+    run=$out/$tag/$seed
+    [[ -f $run/policy.pt ]] && continue  # trained before
+    while [[ $(jobs_running) -ge 2 ]]; do sleep 5; done
+    echo "training without $tag (seed $seed) -> $run" >&2
+    "$lwrl" train "$exp" --seed "$seed" --no-eval --out "$run" \
+      --set "env.exclude=[\"$scenario\"]" --set train.iterations="$iterations" \
+      --set train.ranks=1 >"$out/$tag.$seed.log" 2>&1 &
+  done
+done
+wait
+for seed in $seeds; do
+  for entry in "${corridors[@]}"; do
+    IFS='|' read -r tag scenario extra <<<"$entry"
+    selected "$tag" || continue
+    run=$out/$tag/$seed
+    sets=(--set "env.scenario=$scenario")
+    [[ -n $extra ]] && sets+=(--set "$extra")
+    "$lwrl" compare "$eval_exp" "${sets[@]}" --run "G=$run" --no-optimal \
+      --out "$run/zero_shot" >"$run/zero_shot.log" 2>&1 || {
+      echo "generalist_loo: the evaluation on $tag failed, see $run/zero_shot.log" >&2; exit 1; }
+  done
+done
+"$py" "$here/tools/generalist_table.py" "$out" | tee "$out/loo.md"

@@ -103,6 +103,7 @@ CorridorSetRun load_corridor_set_run(const std::string& run_dir) {
   r.metering.residual_vph = env.get<double>("residual_vph", r.metering.residual_vph);
   // Runs from before the gate existed did not have it.
   r.metering.gate = env.get<bool>("gate", false);
+  r.metering.floor_at_expert = env.get<bool>("floor_at_expert", false);
   const RunDir run{run_dir};
   if (!std::filesystem::exists(run.checkpoint()))
     throw InputError(run_dir + ": no checkpoint.pt (the policy's weights)");

@@ -2,8 +2,9 @@
 # Leave-one-corridor-out evaluation of the generalist (docs/generalist.md): for each corridor of
 # experiments/generalist/generalist.yaml (the built-in i210e and the corpus freeway files),
 # train a generalist without it, then evaluate it there zero-shot against NoRM and ALINEA over
-# 5 noisy days (experiments/generalist/corridor.yaml). Two trainings run side by side, one rank
-# thread each. The table (tools/generalist_table.py) goes to stdout and to OUT/loo.md.
+# 5 noisy days (experiments/generalist/corridor.yaml), as trained (G) and with its rate never
+# below ALINEA's (G_floor, env.floor_at_expert). Two trainings run side by side, one rank thread
+# each. The table (tools/generalist_table.py) goes to stdout and to OUT/loo.md.
 #   tools/generalist_loo.sh [--iterations N] [--seeds "0 1"] [--out runs/loo] [--only TAG ...]
 # Needs $LWRL_BEATS_DIR with the corpus/ folder.
 set -euo pipefail
@@ -62,9 +63,18 @@ for seed in $seeds; do
     IFS='|' read -r tag scenario extra <<<"$entry"
     selected "$tag" || continue
     run=$out/$tag/$seed
+    # The same policy deployed with its rate never below ALINEA's (env.floor_at_expert): a run
+    # directory that shares the checkpoint.
+    mkdir -p "$run/floor"
+    if grep -q '^  floor_at_expert:' "$run/config.yaml"; then
+      sed 's/^  floor_at_expert: .*/  floor_at_expert: true/' "$run/config.yaml" >"$run/floor/config.yaml"
+    else
+      sed 's/^  type: corridors$/  type: corridors\n  floor_at_expert: true/' "$run/config.yaml" >"$run/floor/config.yaml"
+    fi
+    ln -sf ../checkpoint.pt "$run/floor/checkpoint.pt"
     sets=(--set "env.scenario=$scenario")
     [[ -n $extra ]] && sets+=(--set "$extra")
-    "$lwrl" compare "$eval_exp" "${sets[@]}" --run "G=$run" --no-optimal \
+    "$lwrl" compare "$eval_exp" "${sets[@]}" --run "G=$run" --run "G_floor=$run/floor" --no-optimal \
       --out "$run/zero_shot" >"$run/zero_shot.log" 2>&1 || {
       echo "generalist_loo: the evaluation on $tag failed, see $run/zero_shot.log" >&2; exit 1; }
   done

@@ -38,7 +38,8 @@ void ResidualMetering::rates(const Freeway& env, span<const float> u, span<float
   const Box& box = env.spec().action;
   for (std::size_t a = 0; a < rate_vph.size(); ++a) {
     const double lo = box.low[a], hi = box.high[a];
-    const double ua = std::clamp(static_cast<double>(u[a]), -1.0, 1.0);
+    const double ua = std::clamp(static_cast<double>(u[a]),
+                                 alinea_ && options_.floor_at_expert ? 0.0 : -1.0, 1.0);
     if (alinea_ && options_.gate && expert_[a] >= hi) {  // ALINEA leaves it open
       rate_vph[a] = static_cast<float>(hi);
       continue;

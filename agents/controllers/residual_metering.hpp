@@ -12,6 +12,8 @@
 // cell is well below the set-point (ALINEA at r_max) or its queue override has opened it, the
 // rate is r_max whatever u. The policy then adjusts metering only where ALINEA meters, and a
 // free-flowing corridor is never metered (the "do no harm" design).
+// With `floor_at_expert` (residual only), u < 0 counts as 0: the rate is never below ALINEA's,
+// so the policy only opens ramps that ALINEA holds (a safety filter at deployment).
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -28,6 +30,7 @@ struct ResidualOptions {
   std::string control = "residual";  // "residual" | "absolute"
   double residual_vph = 900;  // u = +-1: ALINEA's rate +- about half a ramp lane's discharge
   bool gate = true;
+  bool floor_at_expert = false;
 };
 
 class ResidualMetering {

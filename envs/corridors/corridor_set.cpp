@@ -86,6 +86,7 @@ CorridorSetConfig CorridorSetConfig::read(const Config& env, const std::string& 
   c.metering.control = env.choice("control", c.metering.control, {"residual", "absolute"});
   c.metering.residual_vph = env.get<double>("residual_vph", c.metering.residual_vph, positive());
   c.metering.gate = env.get<bool>("gate", c.metering.gate);
+  c.metering.floor_at_expert = env.get<bool>("floor_at_expert", c.metering.floor_at_expert);
   c.pad_cells = env.get<int>("pad_cells", c.pad_cells, between(0, 100000));
   return c;
 }

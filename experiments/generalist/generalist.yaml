@@ -46,7 +46,7 @@ algo:
   clip_range: 0.2
   ratio: per_action
 train:
-  iterations: 200
+  iterations: 100
   batch_size: 3600      # 8 episodes of 450 decisions, corridors drawn per episode
   num_envs: 8
   env_threads: 1

@@ -188,6 +188,16 @@ TEST(ResidualMetering, ActionsMapToTheRateBox) {
       any = any || (gated.acting()[k] && env.scenario().on_ramps[env.metered_ramps()[k]].cell == cell);
     EXPECT_EQ(x[cell * F + kActingFeature], any ? 1.f : 0.f);
   }
+  // With the floor, a negative u keeps ALINEA's rate and a positive one still opens.
+  ResidualMetering floored(ResidualOptions{"residual", 600, false, true}, env);
+  floored.expert_rate_vph(env);
+  std::vector<float> mixed(A), floored_rate(A);
+  for (std::size_t j = 0; j < A; ++j) mixed[j] = j % 2 ? 0.5f : -0.5f;
+  floored.rates(env, mixed, floored_rate);
+  for (std::size_t j = 0; j < A; ++j) {
+    const double lo = box.low[j], hi = box.high[j];
+    EXPECT_NEAR(floored_rate[j], std::clamp(expert[j] + (j % 2 ? 300.0 : 0.0), lo, hi), 1e-3);
+  }
   ResidualMetering absolute(ResidualOptions{"absolute", 600}, env);
   EXPECT_TRUE(absolute.expert_rate_vph(env).empty());
   std::vector<float> lo(A, -1.f), hi(A, 1.f), mid(A, 0.f);

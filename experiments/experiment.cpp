@@ -34,8 +34,6 @@ TrainConfig TrainConfig::read(const Config& c) {
     t.ranks = static_cast<int>(r);
   }
   t.init = c.get<std::string>("init", t.init);
-  if (!t.init.empty() && !std::filesystem::is_directory(t.init))
-    c.fail("init", "expected a run directory (e.g. models/generalist), got \"" + t.init + "\"");
   t.checkpoint_every = c.get("checkpoint_every", t.checkpoint_every, at_least(1));
   t.eval_every = c.get("eval_every", t.eval_every, at_least(0));
   t.log_timings = c.get("log_timings", t.log_timings);
@@ -84,6 +82,11 @@ Experiment Experiment::load(const std::string& path, const std::vector<std::stri
   x.baseline = BaselineConfig::read(c.optional_section("baseline"));
   x.algo = AlgoConfig::read(c.optional_section("algo"));
   x.train = TrainConfig::read(c.optional_section("train"));
+  if (!x.train.init.empty()) {  // a relative run directory is taken from the file's folder
+    namespace fs = std::filesystem;
+    if (fs::path(x.train.init).is_relative())
+      x.train.init = (fs::path(x.dir) / x.train.init).lexically_normal().string();
+  }  // checked when a fresh training uses it (a resumed run or an evaluation does not)
   x.eval = EvalConfig::read(c.optional_section("eval"), x.env_type);
   x.eval_env_factory = x.env_factory;
   if (!x.eval.env_set.empty()) {

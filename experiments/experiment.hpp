@@ -26,7 +26,8 @@ struct TrainConfig {
   // num_envs. Under MPI the launcher's ranks are used instead.
   int ranks = 1;
   // A corridor-set run (e.g. models/generalist) whose weights start the policy (fine-tuning;
-  // experiments/generalist.hpp); empty: fresh weights. A path from the working directory.
+  // experiments/generalist.hpp); empty: fresh weights. A relative path is taken from the
+  // experiment file's folder (lwrl train --init makes it absolute first).
   std::string init;
   int checkpoint_every = 1; // iterations between checkpoints
   int eval_every = 5;       // iterations between deterministic evaluation episodes (0: never)

@@ -19,7 +19,8 @@ namespace {
 Config run_config(const std::string& run_dir) {
   const RunDir run{run_dir};
   if (!std::filesystem::exists(run.config()))
-    throw InputError(run_dir + ": not a run directory (no config.yaml)");
+    throw InputError(run_dir + ": not a run directory (no config.yaml; train.init and --init "
+                     "name a run directory such as models/generalist)");
   return Config::load_file(run.config());
 }
 

@@ -39,7 +39,7 @@ algo:
   clip_range: 0.2
   ratio: per_action
 train:
-  init: models/generalist
+  init: ../../models/generalist   # from this file's folder
   iterations: 60
   batch_size: 3600
   num_envs: 8

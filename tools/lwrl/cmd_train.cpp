@@ -1,6 +1,7 @@
 // lwrl train EXP.yaml: trains, writes the run directory, exports policy.pt and compares the
 // trained policy with the experiment's expert controllers. Under mpirun every rank trains its
 // share of each batch and rank 0 writes and evaluates.
+#include <filesystem>
 #include <iostream>
 #include <memory>
 
@@ -24,7 +25,8 @@ struct TrainArgs {
 int train(const TrainArgs& a) {
   dist::Communicator& comm = dist::world();
   std::vector<std::string> sets = a.sets;
-  if (!a.init.empty()) sets.push_back("train.init=" + a.init);
+  if (!a.init.empty())  // from the working directory
+    sets.push_back("train.init=" + std::filesystem::absolute(a.init).lexically_normal().string());
   const Experiment exp = Experiment::load(a.experiment, sets, a.seed);
   const RunDir run = run_dir_for(a.out, exp.name, exp.seed);
   // The clairvoyant bound's LPs (one per evaluation day, each in a child process) are solved

@@ -2,7 +2,8 @@
 # Sanitizer run of the torch-free tests: configures build-asan with
 # -DLWRL_SANITIZE=address,undefined, builds ONLY the test executables that link nothing but the
 # torch-free libraries (lwrl_core, lwrl_lwr, lwrl_ctm, lwrl_scenario, lwrl_freeway,
-# lwrl_bay_bridge, lwrl_painter, lwrl_pendulum, lwrl_controllers) and runs them with ctest.
+# lwrl_bay_bridge, lwrl_painter, lwrl_pendulum, lwrl_controllers, lwrl_corridors) and runs them
+# with ctest.
 # Any ASan/UBSan report aborts the test, so ctest fails.
 #   tools/sanitize.sh            (env: LWRL_ASAN_DIR=build-asan, LWRL_JOBS=2)
 #   tools/sanitize.sh --all      the whole suite, torch tests and MPI runs included (a full
@@ -20,7 +21,7 @@ TESTS=(
   test_fundamental_diagram test_riemann test_godunov
   test_bay_bridge test_painter test_pendulum
   test_scenario_yaml test_beats_import test_beats_layouts test_resolve test_generator
-  test_ctm test_ctm_inputs test_split_solver test_freeway test_controllers
+  test_ctm test_ctm_inputs test_split_solver test_freeway test_controllers test_corridor_set
   test_malformed_inputs test_env_conformance test_communicator
 )
 

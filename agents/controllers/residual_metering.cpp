@@ -40,7 +40,7 @@ void ResidualMetering::rates(const Freeway& env, span<const float> u, span<float
     const double lo = box.low[a], hi = box.high[a];
     const double ua = std::clamp(static_cast<double>(u[a]),
                                  alinea_ && options_.floor_at_expert ? 0.0 : -1.0, 1.0);
-    if (alinea_ && options_.gate && expert_[a] >= hi) {  // ALINEA leaves it open
+    if (!acting_.empty() && !acting_[a]) {  // the gate: ALINEA leaves it open
       rate_vph[a] = static_cast<float>(hi);
       continue;
     }

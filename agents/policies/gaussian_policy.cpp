@@ -56,6 +56,9 @@ GaussianPolicyImpl::GaussianPolicyImpl(const PolicyConfig& cfg, const EnvSpec& s
   act_offset = register_buffer("act_offset", float_tensor(offset));
   act_low = register_buffer("act_low", float_tensor(spec.action.low));
   act_high = register_buffer("act_high", float_tensor(spec.action.high));
+  controlled_index_ = torch::tensor(
+      std::vector<int64_t>(spec.controlled_cells.begin(), spec.controlled_cells.end()),
+      torch::kInt64);
   obs_mean = register_buffer("obs_mean", torch::zeros({obs_size_}));
   obs_std = register_buffer("obs_std", torch::ones({obs_size_}));
   refresh_obs_buffers();
@@ -154,10 +157,7 @@ torch::Tensor GaussianPolicyImpl::action_mask(const torch::Tensor& obs) const {
   if (spec_.action_mask_feature < 0) return {};
   const auto& shape = spec_.observation.shape;
   const torch::Tensor x = obs.to(torch::kFloat32).reshape({obs.size(0), shape[0], shape[1]});
-  const torch::Tensor cells = torch::tensor(
-      std::vector<int64_t>(spec_.controlled_cells.begin(), spec_.controlled_cells.end()),
-      torch::kInt64);
-  return (x.select(2, spec_.action_mask_feature).index_select(1, cells) > 0.5)
+  return (x.select(2, spec_.action_mask_feature).index_select(1, controlled_index_) > 0.5)
       .to(torch::kFloat32);
 }
 

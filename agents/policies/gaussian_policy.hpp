@@ -95,6 +95,7 @@ class GaussianPolicyImpl : public torch::nn::Module {
   PolicyConfig cfg_;
   EnvSpec spec_;
   RunningMeanStd rms_;
+  torch::Tensor controlled_index_;  // int64 [A]: spec_.controlled_cells (the action mask's cells)
   int64_t obs_size_, act_size_;
 };
 TORCH_MODULE(GaussianPolicy);

@@ -30,20 +30,29 @@ CorridorSetConfig CorridorSetConfig::read(const Config& env, const std::string& 
   // The set's values of the keys every corridor shares; a corridor may repeat them (the
   // resolved configuration does) but not change them, except its own start_s.
   FreewayConfig common;
-  common.reward = "outflow_minus_vht";
   common.start_s = env.get<double>("start_s", common.start_s, between(0, 7 * 86400.0));
   common.duration_s = env.get<double>("duration_s", common.duration_s, positive());
   common.decision_dt_s = env.get<double>("decision_dt_s", common.decision_dt_s, positive());
-  common.reward = env.choice("reward", common.reward, {"outflow", "outflow_minus_vht"});
+  common.reward = env.choice("reward", "outflow_minus_vht", {"outflow", "outflow_minus_vht"});
   common.vht_weight = env.get<double>("vht_weight", common.vht_weight, non_negative());
   common.demand_noise = env.get<double>("demand_noise", common.demand_noise, between(0, 1));
+  // Corridors left out by their scenario (a leave-one-out run: --set 'env.exclude=[NAME]'),
+  // skipped before their files are read.
+  const auto excluded = env.get<std::vector<std::string>>("exclude", {});
+  std::vector<bool> matched(excluded.size(), false);
   auto add = [&](const Config& entry) {
-    // Each corridor's reward_scale defaults to its mean demand per decision (read twice: the
-    // scenario first, then the keys with that default, which the resolved file then records).
+    const FreewayConfig first = FreewayConfig::read(entry, common);
+    const auto it = std::find(excluded.begin(), excluded.end(), first.scenario);
+    if (it != excluded.end()) {
+      matched[it - excluded.begin()] = true;
+      return;
+    }
+    // Each corridor's reward_scale defaults to its mean demand per decision: the keys are read
+    // again with that default, which the resolved file then records.
     FreewaySection s;
-    s.scenario = resolve_freeway_scenario(entry, FreewayConfig::read(entry, common), base_dir);
+    s.scenario = resolve_freeway_scenario(entry, first, base_dir);
     FreewayConfig with_scale = common;
-    with_scale.reward_scale = mean_demand_per_decision(*s.scenario, FreewayConfig::read(entry, common));
+    with_scale.reward_scale = mean_demand_per_decision(*s.scenario, first);
     s.config = FreewayConfig::read(entry, with_scale);
     const FreewayConfig& f = s.config;
     const std::vector<std::pair<const char*, bool>> same = {
@@ -66,15 +75,9 @@ CorridorSetConfig CorridorSetConfig::read(const Config& env, const std::string& 
   for (int k = 0; k < count; ++k)
     add(Config::from_string("scenario: generated:" + std::to_string(first + k),
                             env.file() + " (env.generated, corridor " + std::to_string(k) + ")"));
-  // Corridors left out by their scenario (a leave-one-out run: --set 'env.exclude=[NAME]').
-  for (const std::string& name : env.get<std::vector<std::string>>("exclude", {})) {
-    const auto before = c.corridors.size();
-    c.corridors.erase(std::remove_if(c.corridors.begin(), c.corridors.end(),
-                                     [&](const FreewaySection& s) { return s.config.scenario == name; }),
-                      c.corridors.end());
-    if (c.corridors.size() == before)
-      env.fail("exclude", "no corridor of the set has scenario \"" + name + "\"");
-  }
+  for (std::size_t k = 0; k < excluded.size(); ++k)
+    if (!matched[k])
+      env.fail("exclude", "no corridor of the set has scenario \"" + excluded[k] + "\"");
   if (c.corridors.empty())
     env.fail("corridors", "expected at least one corridor (a list of freeway env sections, "
                           "e.g. [{scenario: i210e}], or env.generated.count > 0)");

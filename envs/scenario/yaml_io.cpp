@@ -1,5 +1,7 @@
 // The YAML form of a corridor (envs/scenario/README.md): read with lwrl::Config so that every
-// error names file:line and key, then checked for physical sense (validate.hpp).
+// error names file:line and key, then checked for physical sense (validate.hpp). Cross-checks
+// that need the CTM's node layout (a lane choice's node has an HOV cell downstream, its on-ramp
+// merges there) are left to the Ctm constructor, as for on-ramp exits.
 #include "envs/scenario/yaml_io.hpp"
 
 #include <charconv>
@@ -7,10 +9,12 @@
 #include <filesystem>
 #include <limits>
 #include <sstream>
+#include <utility>
 
 #include "core/checkpoint.hpp"
 #include "core/config.hpp"
 #include "core/csv.hpp"
+#include "core/error.hpp"
 #include "envs/scenario/regrid.hpp"
 #include "envs/scenario/validate.hpp"
 
@@ -46,14 +50,19 @@ Cell read_fd(const Config& c, const Cell& d) {
 }
 
 // A profile section: {start_s, dt_s, values: [...]} or {start_s, dt_s, csv: f.csv, column: c}.
-Profile read_profile(const Config& parent, const std::string& key, double lo, double hi,
-                     const std::string& base_dir);
+Profile read_profile_section(const Config& p, double lo, double hi, const std::string& base_dir);
 
-// A split-ratio profile `split`: ratios in [0, 1], -1 where unknown (solved at every step by the
-// CTM, docs/ctm.md; NaN in the Scenario).
-Profile read_split(const Config& parent, const std::string& base_dir) {
-  Profile p = read_profile(parent, "split", -kInf, kInf, base_dir);
-  const Config section = parent.section("split");
+Profile read_profile(const Config& parent, const std::string& key, double lo, double hi,
+                     const std::string& base_dir) {
+  return read_profile_section(parent.section(key), lo, hi, base_dir);
+}
+
+// A split-ratio profile (an off-ramp's `split`, an exit's, a lane choice's `to_hov`): ratios in
+// [0, 1], -1 where unknown (solved at every step by the CTM, docs/ctm.md; NaN in the Scenario).
+Profile read_split(const Config& parent, const std::string& base_dir,
+                   const std::string& key = "split") {
+  Profile p = read_profile(parent, key, -kInf, kInf, base_dir);
+  const Config section = parent.section(key);
   for (std::size_t k = 0; k < p.values.size(); ++k) {
     double& v = p.values[k];
     if (v == -1) {
@@ -67,9 +76,7 @@ Profile read_split(const Config& parent, const std::string& base_dir) {
   return p;
 }
 
-Profile read_profile(const Config& parent, const std::string& key, double lo, double hi,
-                     const std::string& base_dir) {
-  const Config p = parent.section(key);
+Profile read_profile_section(const Config& p, double lo, double hi, const std::string& base_dir) {
   Profile out;
   // Finite values only: an infinite demand (.inf) would fill the queues with infinity.
   auto finite = [](Range r) {
@@ -120,6 +127,82 @@ int read_ramp_cell(const Config& r, int n_cells, const std::vector<int>& link_fi
   return r.require<int>("cell", between(0, n_cells - 1));
 }
 
+std::string joined(const std::vector<std::string>& names) {
+  std::string t;
+  for (const auto& x : names) t += (t.empty() ? "" : ", ") + x;
+  return t;
+}
+
+// `vehicle_types`: distinct, non-empty names.
+std::vector<std::string> read_vehicle_types(const Config& c) {
+  const auto names = c.get<std::vector<std::string>>("vehicle_types", {});
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    if (names[i].empty()) c.fail("vehicle_types", "name " + std::to_string(i) + " is empty");
+    for (std::size_t j = 0; j < i; ++j)
+      if (names[j] == names[i])
+        c.fail("vehicle_types", "\"" + names[i] + "\" is given twice (names " + std::to_string(j) +
+                                    " and " + std::to_string(i) + "): expected distinct names");
+  }
+  return names;
+}
+
+// A demand list by vehicle type (`key`): absent, or one profile per name of vehicle_types.
+std::vector<Profile> read_by_type(const Config& parent, const std::string& key,
+                                  const std::vector<std::string>& types,
+                                  const std::string& base_dir) {
+  std::vector<Profile> out;
+  if (!parent.has(key)) return out;
+  const auto items = parent.list(key);
+  if (items.size() != types.size())
+    parent.fail(key, "has " + std::to_string(items.size()) +
+                         " profiles, expected one per vehicle type (" +
+                         (types.empty() ? std::string("vehicle_types names none")
+                                        : std::to_string(types.size()) + " in vehicle_types: " +
+                                              joined(types)) +
+                         ")");
+  for (const Config& p : items) out.push_back(read_profile_section(p, 0, kInf, base_dir));
+  return out;
+}
+
+// A lane choice's `type`: a name of vehicle_types; may be left out with at most one type.
+int read_type(const Config& l, const std::vector<std::string>& types) {
+  if (!l.has("type")) {
+    if (types.size() > 1)
+      l.fail("type", "missing required key (expected a vehicle type: " + joined(types) + ")");
+    return 0;
+  }
+  const std::string name = l.require<std::string>("type");
+  for (std::size_t k = 0; k < types.size(); ++k)
+    if (types[k] == name) return static_cast<int>(k);
+  l.fail("type", "unknown vehicle type \"" + name + "\": expected " +
+                     (types.empty() ? std::string("no type (vehicle_types names none)")
+                                    : "one of vehicle_types (" + joined(types) + ")"));
+}
+
+// A lane choice's `input` after the on-ramps are sorted: general, hov or an on-ramp's name.
+int resolve_input(const Config& l, const std::string& input, const std::vector<OnRamp>& ramps) {
+  std::vector<int> named;
+  std::vector<std::string> names;
+  for (std::size_t j = 0; j < ramps.size(); ++j) {
+    names.push_back(ramps[j].name);
+    if (ramps[j].name == input) named.push_back(static_cast<int>(j));
+  }
+  const bool keyword = input == "general" || input == "hov";
+  if (keyword && !named.empty())
+    l.fail("input", "\"" + input + "\" is ambiguous: an on-ramp has that name too (rename it)");
+  if (input == "general") return LaneChoice::kFromGeneral;
+  if (input == "hov") return LaneChoice::kFromHov;
+  if (named.size() > 1)
+    l.fail("input", "\"" + input + "\" is ambiguous: " + std::to_string(named.size()) +
+                        " on-ramps have that name");
+  if (named.empty())
+    l.fail("input", "unknown on-ramp \"" + input +
+                        "\": expected general, hov or the name of an on-ramp" +
+                        (names.empty() ? std::string(" (there are none)")
+                                       : " (" + joined(names) + ")"));
+  return named[0];
+}
+
 }  // namespace
 
 Scenario load_scenario_yaml(const std::string& path) {
@@ -166,6 +249,9 @@ Scenario load_scenario_yaml(const std::string& path) {
   const int n = static_cast<int>(s.cells.size());
 
   s.mainline_demand_vph = read_profile(c, "mainline_demand_vph", 0, kInf, base_dir);
+  s.vehicle_types = read_vehicle_types(c);
+  s.mainline_demand_by_type_vph =
+      read_by_type(c, "mainline_demand_by_type_vph", s.vehicle_types, base_dir);
   if (c.has("day_start_s")) s.day_start_s = c.get<double>("day_start_s", 0.0, between(0, 7 * 86400.0));
   if (c.has("initial_vehicles")) {
     s.initial_vehicles = c.get<std::vector<double>>("initial_vehicles", {}, non_negative());
@@ -186,6 +272,7 @@ Scenario load_scenario_yaml(const std::string& path) {
     o.lanes = r.get<double>("lanes", 1.0, positive());
     o.queue_limit_veh = r.get<double>("queue_limit_veh", kInf, positive());
     o.demand_vph = read_profile(r, "demand_vph", 0, kInf, base_dir);
+    o.demand_by_type_vph = read_by_type(r, "demand_by_type_vph", s.vehicle_types, base_dir);
     if (r.has("exits"))
       for (const Config& e : r.list("exits")) {
         RampExit x;
@@ -206,8 +293,38 @@ Scenario load_scenario_yaml(const std::string& path) {
     o.split = read_split(r, base_dir);
     s.off_ramps.push_back(std::move(o));
   }
+
+  // HOV cells: a cell diagram like a mainline cell's (fd: defaults), the length of the cell beside.
+  const auto hov = c.list("hov_cells");
+  for (std::size_t h = 0; h < hov.size(); ++h) {
+    const Config& hc = hov[h];
+    HovCell x;
+    x.beside = hc.require<int>("beside", between(0, n - 1));
+    if (h > 0 && x.beside <= s.hov_cells.back().beside)
+      hc.fail("beside", "is " + std::to_string(x.beside) + ", expected more than the previous HOV "
+                        "cell's " + std::to_string(s.hov_cells.back().beside) +
+                        " (HOV cells ordered by the cell they run beside, at most one per cell)");
+    x.cell = read_fd(hc, defaults);
+    x.cell.length_m = s.cells[static_cast<std::size_t>(x.beside)].length_m;
+    const std::string problem = cell_problem(x.cell, s.sim_dt_s);
+    if (!problem.empty()) hc.fail("", problem);
+    x.initial_vehicles = hc.get<double>("initial_vehicles", 0.0, non_negative());
+    s.hov_cells.push_back(x);
+  }
+  // Lane choices name their on-ramp; its index is known once the ramps are sorted.
+  std::vector<std::pair<Config, std::string>> inputs;
+  for (const Config& l : c.list("lane_choices")) {
+    LaneChoice x;
+    x.node = l.require<int>("node", between(0, n));
+    inputs.emplace_back(l, l.require<std::string>("input"));
+    x.type = read_type(l, s.vehicle_types);
+    x.to_hov = read_split(l, base_dir, "to_hov");
+    s.lane_choices.push_back(std::move(x));
+  }
   c.finish();
   sort_ramps_by_cell(s);
+  for (std::size_t q = 0; q < inputs.size(); ++q)
+    s.lane_choices[q].input = resolve_input(inputs[q].first, inputs[q].second, s.on_ramps);
   return s;
 }
 
@@ -237,6 +354,49 @@ std::string profile_text(const Profile& p) {
   return t + "]}";
 }
 
+// The fundamental-diagram keys of a cell (no length), jam density and drop only when set.
+std::string fd_text(const Cell& c) {
+  std::string t = "lanes: " + exact(c.lanes) +
+                  ", capacity_vph_per_lane: " + exact(c.capacity_vph_per_lane) +
+                  ", free_flow_speed_kph: " + exact(c.free_flow_speed_kph) +
+                  ", congestion_speed_kph: " + exact(c.congestion_speed_kph);
+  if (c.jam_density_vpkm_per_lane != 0)
+    t += ", jam_density_vpkm_per_lane: " + exact(c.jam_density_vpkm_per_lane);
+  if (c.capacity_drop != 0) t += ", capacity_drop: " + exact(c.capacity_drop);
+  return t;
+}
+
+void write_by_type(std::ostringstream& y, const std::string& indent, const std::string& key,
+                   const std::vector<Profile>& profiles) {
+  if (profiles.empty()) return;
+  y << indent << key << ":\n";
+  for (const Profile& p : profiles) y << indent << "  - " << profile_text(p) << "\n";
+}
+
+// A lane choice's `input` and `type` by name; what has no name cannot be written.
+std::string lane_choice_names(const Scenario& s, std::size_t q) {
+  const LaneChoice& l = s.lane_choices[q];
+  auto refuse = [&](const std::string& what) {
+    throw InputError("write_scenario_yaml: scenario '" + s.name + "': lane choice " +
+                     std::to_string(q) + ": " + what);
+  };
+  std::string t = "input: ";
+  if (l.input == LaneChoice::kFromGeneral) t += "general";
+  else if (l.input == LaneChoice::kFromHov) t += "hov";
+  else if (l.input >= 0 && l.input < static_cast<int>(s.on_ramps.size()))
+    t += quoted(s.on_ramps[static_cast<std::size_t>(l.input)].name);
+  else refuse("input " + std::to_string(l.input) + " is neither general, hov nor an on-ramp");
+  if (s.vehicle_types.empty()) {
+    if (l.type != 0) refuse("type " + std::to_string(l.type) + " without vehicle_types");
+  } else if (l.type < 0 || l.type >= static_cast<int>(s.vehicle_types.size())) {
+    refuse("type " + std::to_string(l.type) + " is not one of the " +
+           std::to_string(s.vehicle_types.size()) + " vehicle types");
+  } else {
+    t += ", type: " + quoted(s.vehicle_types[static_cast<std::size_t>(l.type)]);
+  }
+  return t;
+}
+
 }  // namespace
 
 void write_scenario_yaml(const Scenario& s, const std::string& path) {
@@ -246,17 +406,16 @@ void write_scenario_yaml(const Scenario& s, const std::string& path) {
   y << "sim_dt_s: " << exact(s.sim_dt_s) << "\n";
   y << "# " << s.cells.size() << " cells, " << exact(s.length_m()) << " m\n";
   y << "cells:\n";
-  for (const Cell& c : s.cells) {
-    y << "  - {length_m: " << exact(c.length_m) << ", lanes: " << exact(c.lanes)
-      << ", capacity_vph_per_lane: " << exact(c.capacity_vph_per_lane)
-      << ", free_flow_speed_kph: " << exact(c.free_flow_speed_kph)
-      << ", congestion_speed_kph: " << exact(c.congestion_speed_kph);
-    if (c.jam_density_vpkm_per_lane != 0)
-      y << ", jam_density_vpkm_per_lane: " << exact(c.jam_density_vpkm_per_lane);
-    if (c.capacity_drop != 0) y << ", capacity_drop: " << exact(c.capacity_drop);
-    y << "}\n";
-  }
+  for (const Cell& c : s.cells)
+    y << "  - {length_m: " << exact(c.length_m) << ", " << fd_text(c) << "}\n";
   y << "mainline_demand_vph: " << profile_text(s.mainline_demand_vph) << "\n";
+  if (!s.vehicle_types.empty()) {
+    y << "vehicle_types: [";
+    for (std::size_t k = 0; k < s.vehicle_types.size(); ++k)
+      y << (k ? ", " : "") << quoted(s.vehicle_types[k]);
+    y << "]\n";
+  }
+  write_by_type(y, "", "mainline_demand_by_type_vph", s.mainline_demand_by_type_vph);
   if (std::isfinite(s.day_start_s)) y << "day_start_s: " << exact(s.day_start_s) << "\n";
   if (!s.initial_vehicles.empty()) {
     y << "initial_vehicles: [";
@@ -274,6 +433,7 @@ void write_scenario_yaml(const Scenario& s, const std::string& path) {
     if (std::isfinite(o.queue_limit_veh))
       y << "    queue_limit_veh: " << exact(o.queue_limit_veh) << "\n";
     y << "    demand_vph: " << profile_text(o.demand_vph) << "\n";
+    write_by_type(y, "    ", "demand_by_type_vph", o.demand_by_type_vph);
     if (!o.exits.empty()) y << "    exits:\n";
     for (const RampExit& e : o.exits)
       y << "      - {off_ramp: " << quoted(e.off_ramp) << ", split: " << profile_text(e.split) << "}\n";
@@ -285,6 +445,17 @@ void write_scenario_yaml(const Scenario& s, const std::string& path) {
     if (std::isfinite(o.capacity_vph)) y << "    capacity_vph: " << exact(o.capacity_vph) << "\n";
     y << "    split: " << profile_text(o.split) << "\n";
   }
+  // An HOV cell's length is the mainline cell's beside it (not written).
+  if (!s.hov_cells.empty()) y << "hov_cells:\n";
+  for (const HovCell& h : s.hov_cells) {
+    y << "  - {beside: " << h.beside << ", " << fd_text(h.cell);
+    if (h.initial_vehicles != 0) y << ", initial_vehicles: " << exact(h.initial_vehicles);
+    y << "}\n";
+  }
+  if (!s.lane_choices.empty()) y << "lane_choices:\n";
+  for (std::size_t q = 0; q < s.lane_choices.size(); ++q)
+    y << "  - {node: " << s.lane_choices[q].node << ", " << lane_choice_names(s, q)
+      << ", to_hov: " << profile_text(s.lane_choices[q].to_hov) << "}\n";
   atomic_write(path, y.str());
 }
 

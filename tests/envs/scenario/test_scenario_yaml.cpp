@@ -329,3 +329,277 @@ TEST(ScenarioYaml, StructuralErrors) {
                 .find("/nonexistent/x.yaml: cannot open file"),
             std::string::npos);
 }
+
+// ---- Vehicle types, HOV cells and lane choices -------------------------------------------
+
+namespace {
+
+// Three mainline cells (lines 4-6 after kBase) and two vehicle types.
+std::string multi_base() {
+  return std::string(kBase) +
+         "cells: [{length_m: 200}, {length_m: 200}, {length_m: 250}]\n"
+         "mainline_demand_vph: {values: [1000]}\n"
+         "vehicle_types: [sov, hov2]\n";
+}
+
+void same_profile(const Profile& p, const Profile& q, const std::string& what) {
+  EXPECT_EQ(p.start_s, q.start_s) << what;
+  EXPECT_EQ(p.dt_s, q.dt_s) << what;
+  ASSERT_EQ(p.values.size(), q.values.size()) << what;
+  for (std::size_t k = 0; k < p.values.size(); ++k) {
+    if (std::isnan(q.values[k])) EXPECT_TRUE(std::isnan(p.values[k])) << what << " value " << k;
+    else EXPECT_EQ(p.values[k], q.values[k]) << what << " value " << k;
+  }
+}
+
+void same_fd(const Cell& a, const Cell& b, const std::string& what) {
+  EXPECT_EQ(a.length_m, b.length_m) << what;
+  EXPECT_EQ(a.lanes, b.lanes) << what;
+  EXPECT_EQ(a.capacity_vph_per_lane, b.capacity_vph_per_lane) << what;
+  EXPECT_EQ(a.free_flow_speed_kph, b.free_flow_speed_kph) << what;
+  EXPECT_EQ(a.congestion_speed_kph, b.congestion_speed_kph) << what;
+  EXPECT_EQ(a.jam_density_vpkm_per_lane, b.jam_density_vpkm_per_lane) << what;
+  EXPECT_EQ(a.capacity_drop, b.capacity_drop) << what;
+}
+
+}  // namespace
+
+TEST(ScenarioYaml, MultiClassKeysLoadAsDocumented) {
+  const std::string path = write_file(
+      "multi.yaml",
+      multi_base() +
+          "mainline_demand_by_type_vph:\n"
+          "  - {values: [900]}\n"
+          "  - {values: [100]}\n"
+          "on_ramps:\n"
+          "  - {name: late, cell: 2, demand_vph: {values: [300]},\n"
+          "     demand_by_type_vph: [{values: [250]}, {values: [50]}]}\n"
+          "  - {name: early, cell: 1, demand_vph: {values: [200]}}\n"
+          "hov_cells:\n"
+          "  - {beside: 1, lanes: 1, initial_vehicles: 2.5}\n"
+          "  - {beside: 2, lanes: 1, capacity_vph_per_lane: 1600}\n"
+          "lane_choices:\n"
+          "  - {node: 1, input: general, type: hov2, to_hov: {values: [0.4]}}\n"
+          "  - {node: 2, input: hov, type: sov, to_hov: {dt_s: 600, values: [0.5, -1]}}\n"
+          "  - {node: 2, input: late, type: hov2, to_hov: {values: [-1]}}\n");
+  const Scenario s = load_scenario_yaml(path);
+  EXPECT_EQ(s.vehicle_types, (std::vector<std::string>{"sov", "hov2"}));
+  ASSERT_EQ(s.mainline_demand_by_type_vph.size(), 2u);
+  EXPECT_EQ(s.mainline_demand_by_type_vph[1].values, std::vector<double>{100});
+  // Sorted by cell: early (cell 1) is on-ramp 0, late (cell 2) on-ramp 1 with its mix.
+  ASSERT_EQ(s.on_ramps.size(), 2u);
+  EXPECT_EQ(s.on_ramps[1].name, "late");
+  EXPECT_TRUE(s.on_ramps[0].demand_by_type_vph.empty());
+  ASSERT_EQ(s.on_ramps[1].demand_by_type_vph.size(), 2u);
+  EXPECT_EQ(s.on_ramps[1].demand_by_type_vph[0].values, std::vector<double>{250});
+  EXPECT_EQ(s.on_ramps[1].demand_by_type_vph[1].values, std::vector<double>{50});
+  // HOV cells: the length of the cell beside, the fd: defaults where a key is absent.
+  ASSERT_EQ(s.hov_cells.size(), 2u);
+  EXPECT_EQ(s.hov_cells[0].beside, 1);
+  EXPECT_EQ(s.hov_cells[0].cell.length_m, 200.0);
+  EXPECT_EQ(s.hov_cells[1].cell.length_m, 250.0);
+  EXPECT_EQ(s.hov_cells[0].cell.lanes, 1.0);
+  EXPECT_EQ(s.hov_cells[0].cell.capacity_vph_per_lane, 1800.0);
+  EXPECT_EQ(s.hov_cells[1].cell.capacity_vph_per_lane, 1600.0);
+  EXPECT_EQ(s.hov_cells[1].cell.free_flow_speed_kph, 90.0);
+  EXPECT_EQ(s.hov_cells[1].cell.congestion_speed_kph, 18.0);
+  EXPECT_EQ(s.hov_cells[0].initial_vehicles, 2.5);
+  EXPECT_EQ(s.hov_cells[1].initial_vehicles, 0.0);
+  ASSERT_EQ(s.lane_choices.size(), 3u);
+  EXPECT_EQ(s.lane_choices[0].node, 1);
+  EXPECT_EQ(s.lane_choices[0].input, LaneChoice::kFromGeneral);
+  EXPECT_EQ(s.lane_choices[0].type, 1);
+  EXPECT_EQ(s.lane_choices[0].to_hov.values, std::vector<double>{0.4});
+  EXPECT_EQ(s.lane_choices[1].input, LaneChoice::kFromHov);
+  EXPECT_EQ(s.lane_choices[1].type, 0);
+  EXPECT_EQ(s.lane_choices[1].to_hov.dt_s, 600.0);
+  ASSERT_EQ(s.lane_choices[1].to_hov.values.size(), 2u);
+  EXPECT_EQ(s.lane_choices[1].to_hov.values[0], 0.5);
+  EXPECT_TRUE(std::isnan(s.lane_choices[1].to_hov.values[1]));  // -1: unknown
+  EXPECT_EQ(s.lane_choices[2].input, 1);  // "late", listed first, is on-ramp 1 once sorted
+  EXPECT_TRUE(std::isnan(s.lane_choices[2].to_hov.values[0]));
+}
+
+TEST(ScenarioYaml, MultiClassWriteThenLoadGivesTheSameScenario) {
+  Scenario s;
+  s.name = "multi";
+  s.sim_dt_s = 4;
+  for (int i = 0; i < 6; ++i) {
+    Cell c;
+    c.length_m = 200 + 10.0 / 3 * i;
+    c.lanes = 3 + i % 2;
+    c.capacity_vph_per_lane = 1900.0 + i / 7.0;
+    s.cells.push_back(c);
+  }
+  s.mainline_demand_vph = {43200, 300, {5000, 5500.5}};
+  s.vehicle_types = {"sov", "hov \"2+\""};  // a name the writer must quote
+  s.mainline_demand_by_type_vph = {{43200, 300, {4000, 4400.25}}, {43200, 900, {1000.0 / 3}}};
+  OnRamp a;
+  a.name = "a";
+  a.cell = 2;
+  a.demand_vph = {0, 300, {300}};
+  OnRamp b = a;
+  b.name = "b";
+  b.cell = 4;
+  b.demand_vph = {0, 300, {400, 450}};
+  b.demand_by_type_vph = {{0, 300, {350, 1.0 / 7}}, {60, 600, {50}}};
+  s.on_ramps = {a, b};
+  OffRamp x;
+  x.name = "x";
+  x.cell = 3;
+  x.split = {0, 300, {0.1}};
+  s.off_ramps = {x};
+  s.initial_vehicles = {1, 2, 3, 4, 5, 6};
+  s.day_start_s = 39600;
+  for (int beside : {1, 2, 4}) {
+    HovCell h;
+    h.beside = beside;
+    h.cell = s.cells[static_cast<std::size_t>(beside)];
+    h.cell.lanes = 1;
+    h.cell.capacity_vph_per_lane = 1700.0 + beside / 3.0;
+    h.cell.free_flow_speed_kph = 96.5606;
+    if (beside == 2) {
+      h.cell.jam_density_vpkm_per_lane = 123.456;
+      h.cell.congestion_speed_kph = h.cell.congestion_wave_kph();  // they agree
+    }
+    if (beside == 4) h.cell.capacity_drop = 0.04;
+    h.initial_vehicles = beside == 1 ? 0.0 : beside / 3.0;
+    s.hov_cells.push_back(h);
+  }
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  LaneChoice g{1, LaneChoice::kFromGeneral, 0, {43200, 300, {0.1, 1.0 / 3}}};
+  LaneChoice h{2, LaneChoice::kFromHov, 1, {43200, 300, {nan, 0.25, nan}}};
+  LaneChoice r{4, 1, 1, {0, 600, {1.0 / 7, 1}}};  // from on-ramp b
+  s.lane_choices = {g, h, r};
+
+  const std::string path = (temp_dir() / "multi_written.yaml").string();
+  write_scenario_yaml(s, path);
+  const Scenario t = load_scenario_yaml(path);
+  EXPECT_EQ(t.name, s.name);
+  EXPECT_EQ(t.sim_dt_s, s.sim_dt_s);
+  EXPECT_EQ(t.day_start_s, s.day_start_s);
+  EXPECT_EQ(t.initial_vehicles, s.initial_vehicles);
+  ASSERT_EQ(t.cells.size(), s.cells.size());
+  for (std::size_t i = 0; i < s.cells.size(); ++i)
+    same_fd(t.cells[i], s.cells[i], "cell " + std::to_string(i));
+  same_profile(t.mainline_demand_vph, s.mainline_demand_vph, "mainline");
+  EXPECT_EQ(t.vehicle_types, s.vehicle_types);
+  ASSERT_EQ(t.mainline_demand_by_type_vph.size(), 2u);
+  for (std::size_t c = 0; c < 2; ++c)
+    same_profile(t.mainline_demand_by_type_vph[c], s.mainline_demand_by_type_vph[c],
+                 "mainline type " + std::to_string(c));
+  ASSERT_EQ(t.on_ramps.size(), 2u);
+  for (std::size_t j = 0; j < 2; ++j) {
+    EXPECT_EQ(t.on_ramps[j].name, s.on_ramps[j].name);
+    EXPECT_EQ(t.on_ramps[j].cell, s.on_ramps[j].cell);
+    same_profile(t.on_ramps[j].demand_vph, s.on_ramps[j].demand_vph, "ramp " + s.on_ramps[j].name);
+    ASSERT_EQ(t.on_ramps[j].demand_by_type_vph.size(), s.on_ramps[j].demand_by_type_vph.size());
+    for (std::size_t c = 0; c < s.on_ramps[j].demand_by_type_vph.size(); ++c)
+      same_profile(t.on_ramps[j].demand_by_type_vph[c], s.on_ramps[j].demand_by_type_vph[c],
+                   "ramp " + s.on_ramps[j].name + " type " + std::to_string(c));
+  }
+  ASSERT_EQ(t.off_ramps.size(), 1u);
+  same_profile(t.off_ramps[0].split, s.off_ramps[0].split, "off-ramp");
+  ASSERT_EQ(t.hov_cells.size(), 3u);
+  for (std::size_t k = 0; k < 3; ++k) {
+    EXPECT_EQ(t.hov_cells[k].beside, s.hov_cells[k].beside) << k;
+    same_fd(t.hov_cells[k].cell, s.hov_cells[k].cell, "HOV cell " + std::to_string(k));
+    EXPECT_EQ(t.hov_cells[k].initial_vehicles, s.hov_cells[k].initial_vehicles) << k;
+  }
+  ASSERT_EQ(t.lane_choices.size(), 3u);
+  for (std::size_t q = 0; q < 3; ++q) {
+    EXPECT_EQ(t.lane_choices[q].node, s.lane_choices[q].node) << q;
+    EXPECT_EQ(t.lane_choices[q].input, s.lane_choices[q].input) << q;
+    EXPECT_EQ(t.lane_choices[q].type, s.lane_choices[q].type) << q;
+    same_profile(t.lane_choices[q].to_hov, s.lane_choices[q].to_hov,
+                 "lane choice " + std::to_string(q));
+  }
+  // The file names inputs and types, and an unknown ratio is -1, as off-ramp splits are.
+  std::ifstream in(path);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("{node: 2, input: hov, type: \"hov \\\"2+\\\"\", to_hov: {start_s: 43200, "
+                      "dt_s: 300, values: [-1, 0.25, -1]}}"),
+            std::string::npos)
+      << text;
+  EXPECT_NE(text.find("{node: 4, input: \"b\", type:"), std::string::npos) << text;
+
+  // What has no name in the file is refused rather than written wrongly.
+  s.lane_choices[2].input = 7;
+  const std::string e = lwrl::testing::input_error_of([&] { write_scenario_yaml(s, path); });
+  EXPECT_NE(e.find("lane choice 2: input 7 is neither general, hov nor an on-ramp"),
+            std::string::npos)
+      << e;
+}
+
+TEST(ScenarioYaml, MultiClassBadInputNamesFileLineAndKey) {
+  const std::string ramp = "on_ramps:\n  - {name: r1, cell: 1, demand_vph: {values: [100]}}\n";
+  const std::string hov = "hov_cells: [{beside: 1, lanes: 1}]\n";
+  auto expect = [](const std::string& e, const std::string& want) {
+    EXPECT_NE(e.find(want), std::string::npos) << "expected: " << want << "\ngot: " << e;
+  };
+  // Unknown vehicle type name (line 11: the lane choice).
+  expect(load_error(multi_base() + ramp + hov +
+                    "lane_choices:\n  - {node: 1, input: general, type: bus, to_hov: {values: [0.5]}}\n"),
+         "bad.yaml:11: lane_choices[0].type: unknown vehicle type \"bus\": expected one of "
+         "vehicle_types (sov, hov2)");
+  // Unknown on-ramp name.
+  expect(load_error(multi_base() + ramp + hov +
+                    "lane_choices:\n  - {node: 1, input: r2, type: sov, to_hov: {values: [0.5]}}\n"),
+         "bad.yaml:11: lane_choices[0].input: unknown on-ramp \"r2\": expected general, hov or the "
+         "name of an on-ramp (r1)");
+  // With two types a lane choice must say which.
+  expect(load_error(multi_base() + hov +
+                    "lane_choices:\n  - {node: 1, input: general, to_hov: {values: [0.5]}}\n"),
+         "lane_choices[0].type: missing required key (expected a vehicle type: sov, hov2)");
+  // By-type lists: one profile per vehicle type.
+  expect(load_error(multi_base() + "mainline_demand_by_type_vph: [{values: [1]}]\n"),
+         "bad.yaml:7: mainline_demand_by_type_vph: has 1 profiles, expected one per vehicle type "
+         "(2 in vehicle_types: sov, hov2)");
+  expect(load_error(multi_base() +
+                    "on_ramps:\n  - {cell: 1, demand_vph: {values: [100]},\n"
+                    "     demand_by_type_vph: [{values: [1]}, {values: [2]}, {values: [3]}]}\n"),
+         "bad.yaml:9: on_ramps[0].demand_by_type_vph: has 3 profiles, expected one per vehicle "
+         "type (2 in vehicle_types: sov, hov2)");
+  expect(load_error(std::string(kBase) + "cells: [{length_m: 200}]\n"
+                    "mainline_demand_vph: {values: [1000]}\n"
+                    "mainline_demand_by_type_vph: [{values: [1]}]\n"),
+         "mainline_demand_by_type_vph: has 1 profiles, expected one per vehicle type "
+         "(vehicle_types names none)");
+  expect(load_error(multi_base() + "mainline_demand_by_type_vph: [{values: [1]}, {values: [-1]}]\n"),
+         "mainline_demand_by_type_vph[1].values[0]: expected a non-negative number, got \"-1\"");
+  expect(load_error(std::string(kBase) + "cells: [{length_m: 200}]\n"
+                    "mainline_demand_vph: {values: [1000]}\n"
+                    "vehicle_types: [a, b, a]\n"),
+         "bad.yaml:6: vehicle_types: \"a\" is given twice (names 0 and 2): expected distinct names");
+  // HOV cells: beside a mainline cell (0..2), in increasing order, one per cell.
+  expect(load_error(multi_base() + "hov_cells: [{beside: 3}]\n"),
+         "bad.yaml:7: hov_cells[0].beside: expected an integer in [0, 2], got \"3\"");
+  expect(load_error(multi_base() + "hov_cells: [{beside: -1}]\n"),
+         "hov_cells[0].beside: expected an integer in [0, 2], got \"-1\"");
+  expect(load_error(multi_base() + "hov_cells:\n  - {beside: 2}\n  - {beside: 1}\n"),
+         "bad.yaml:9: hov_cells[1].beside: is 1, expected more than the previous HOV cell's 2");
+  expect(load_error(multi_base() + "hov_cells:\n  - {beside: 1}\n  - {beside: 1}\n"),
+         "hov_cells[1].beside: is 1, expected more than the previous HOV cell's 1");
+  // Its diagram is checked like a mainline cell's (CFL: 200 km/h * 4 s = 222 m > 200 m).
+  expect(load_error(multi_base() + "hov_cells: [{beside: 0, free_flow_speed_kph: 200}]\n"),
+         "bad.yaml:7: hov_cells[0]: CFL violated");
+  expect(load_error(multi_base() + "hov_cells: [{beside: 0, length_m: 200}]\n"),
+         "hov_cells[0].length_m: unknown key");
+  // to_hov: ratios in [0, 1], or -1 where unknown.
+  expect(load_error(multi_base() + hov +
+                    "lane_choices:\n  - {node: 1, input: general, type: sov, to_hov: {values: [0.5, 1.5]}}\n"),
+         "bad.yaml:9: lane_choices[0].to_hov.values: value 1 is 1.5: expected a split ratio in "
+         "[0, 1], or -1 where unknown");
+  expect(load_error(multi_base() + hov +
+                    "lane_choices:\n  - {node: 1, input: hov, type: sov, to_hov: {values: [-0.2]}}\n"),
+         "lane_choices[0].to_hov.values: value 0 is -0.2: expected a split ratio in [0, 1], or -1 "
+         "where unknown");
+  expect(load_error(multi_base() + hov +
+                    "lane_choices:\n  - {node: 4, input: hov, type: sov, to_hov: {values: [0]}}\n"),
+         "lane_choices[0].node: expected an integer in [0, 3], got \"4\"");
+  // An on-ramp named like a keyword makes the input ambiguous.
+  expect(load_error(multi_base() +
+                    "on_ramps:\n  - {name: hov, cell: 1, demand_vph: {values: [100]}}\n" + hov +
+                    "lane_choices:\n  - {node: 1, input: hov, type: sov, to_hov: {values: [0]}}\n"),
+         "lane_choices[0].input: \"hov\" is ambiguous: an on-ramp has that name too");
+}

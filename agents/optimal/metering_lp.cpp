@@ -11,14 +11,16 @@
 #include "agents/optimal/lp_cache.hpp"
 #include "agents/optimal/metering_lp_detail.hpp"
 #include "envs/scenario/free_flow_splits.hpp"
+#include "envs/scenario/merged_lanes.hpp"
 
 namespace lwrl {
 
 MeteringPlan plan_optimal_metering(const MeteringProblem& p, const MeteringLpOptions& o) {
   const auto t0 = std::chrono::steady_clock::now();
-  // Unknown split ratios (solved by the CTM every step) at their free-flow values: the LP needs
-  // fixed ones (envs/scenario/free_flow_splits.hpp).
-  const Scenario s = with_free_flow_splits(p.scenario);
+  // Unknown split ratios (solved by the CTM every step) at their free-flow values, HOV lanes
+  // merged into the mainline: the LP needs fixed ratios and one lane group
+  // (envs/scenario/free_flow_splits.hpp, merged_lanes.hpp).
+  const Scenario s = with_free_flow_splits(with_hov_merged(p.scenario));
   metering_lp::validate(p, o, s);
   const metering_lp::BuiltLp b = metering_lp::build(p, o, s);
   const double build_s =

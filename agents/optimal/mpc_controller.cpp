@@ -69,10 +69,7 @@ void MpcController::act(const Env& env, span<const float> obs, span<float> actio
   if (d >= next_solve_) {
     MeteringProblem p = frame_;
     p.start_s = f.time_s();
-    const Ctm& ctm = f.ctm();
-    p.vehicles.assign(ctm.vehicles().begin(), ctm.vehicles().end());
-    p.queues.assign(ctm.queues().begin(), ctm.queues().end());
-    p.upstream_queue = ctm.upstream_queue();
+    take_ctm_state(f.ctm(), p);
     try {
       MeteringLpOptions lp = lp_;
       try {

@@ -32,13 +32,15 @@ MeteringProblem problem_frame(const Freeway& env) {
   return p;
 }
 
-void take_state(const Ctm& ctm, MeteringProblem& p) {
+}  // namespace
+
+void take_ctm_state(const Ctm& ctm, MeteringProblem& p) {
   p.vehicles.assign(ctm.vehicles().begin(), ctm.vehicles().end());
+  for (std::size_t h = 0; h < ctm.num_hov_cells(); ++h)
+    p.vehicles[static_cast<std::size_t>(ctm.hov_beside(h))] += ctm.hov_vehicles()[h];
   p.queues.assign(ctm.queues().begin(), ctm.queues().end());
   p.upstream_queue = ctm.upstream_queue();
 }
-
-}  // namespace
 
 MeteringProblem metering_problem(const Freeway& env) {
   MeteringProblem p = problem_frame(env);
@@ -49,7 +51,7 @@ MeteringProblem metering_problem(const Freeway& env) {
   Freeway day(mean_day, p.scenario);
   std::vector<float> obs(day.spec().obs_size());
   day.reset(0, obs);
-  take_state(day.ctm(), p);
+  take_ctm_state(day.ctm(), p);
   return p;
 }
 
@@ -71,9 +73,12 @@ MeteringProblem metering_problem_for_day(const Freeway& env, uint64_t seed) {
     for (double& v : p.scenario.on_ramps[j].demand_vph.values) v *= f[1 + j];
   // The env's warm-up again on the scaled scenario: the same state, or the factors are wrong.
   Ctm ctm(p.scenario);
-  if (env.starts_from_initial_vehicles())
+  if (env.starts_from_initial_vehicles()) {
+    std::vector<double> hov;
+    for (const HovCell& h : p.scenario.hov_cells) hov.push_back(h.initial_vehicles);
     ctm.set_state(p.scenario.initial_vehicles,
-                  std::vector<double>(p.scenario.on_ramps.size(), 0.0));
+                  std::vector<double>(p.scenario.on_ramps.size(), 0.0), hov);
+  }
   const int steps = static_cast<int>(std::lround(env.warmup_s() / ctm.dt()));
   double t = env.config().start_s - env.warmup_s();
   for (int k = 0; k < steps; ++k, t += ctm.dt()) ctm.step(t, {});
@@ -89,7 +94,7 @@ MeteringProblem metering_problem_for_day(const Freeway& env, uint64_t seed) {
     throw std::runtime_error("clairvoyant plan (scenario '" + p.scenario.name + "', seed " +
                              std::to_string(seed) + "): the day's demand factors do not "
                              "reproduce the env's warm-up (the env draws its noise differently)");
-  take_state(now, p);
+  take_ctm_state(now, p);
   return p;
 }
 

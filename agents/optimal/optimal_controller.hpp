@@ -13,11 +13,17 @@
 
 namespace lwrl {
 
+class Ctm;
+
 class Freeway;
 
 // The LP problem of a Freeway env: its scenario (demand factors 1), control period, decisions,
 // action bounds, and the state after its unmetered warm-up (simulated on envs/ctm).
 MeteringProblem metering_problem(const Freeway& env);
+
+// The CTM's state now as the LP's (one lane group): vehicles per mainline cell with the HOV
+// cell beside it, the ramp queues and the upstream queue.
+void take_ctm_state(const Ctm& ctm, MeteringProblem& p);
 
 // The demand factors Freeway::reset(seed) draws (mainline, then every on-ramp): exp(sd (day +
 // own)) with sd = demand_noise, day and own standard normals from Rng(seed), as the env does.

@@ -62,7 +62,9 @@ Ctm::Ctm(const Scenario& s) {
   validate(s);
   dt_s_ = s.sim_dt_s;
   const std::size_t N = s.cells.size();
-  for (const Cell& c : s.cells) {
+  std::vector<Cell> all_cells = s.cells;  // general purpose, then HOV
+  for (const HovCell& h : s.hov_cells) all_cells.push_back(h.cell);
+  for (const Cell& c : all_cells) {
     const double L_km = c.length_m / 1000.0, h = dt_s_ / 3600.0;
     const double kc = c.critical_density(), kj = c.jam_density();
     const double w_kph = c.congestion_wave_kph();
@@ -76,10 +78,10 @@ Ctm::Ctm(const Scenario& s) {
     tff_s_.push_back(c.length_m / (c.free_flow_speed_kph / 3.6));
   }
   n_.assign(N, 0.0);
-  send_.assign(N, 0.0);
-  recv_.assign(N, 0.0);
-  in_.assign(N, 0.0);
-  out_.assign(N, 0.0);
+  send_.assign(all_cells.size(), 0.0);
+  recv_.assign(all_cells.size(), 0.0);
+  in_.assign(all_cells.size(), 0.0);
+  out_.assign(all_cells.size(), 0.0);
   out_vph_.assign(N, 0.0);
   on_ramps_ = s.on_ramps;
   off_ramps_ = s.off_ramps;
@@ -144,7 +146,8 @@ Ctm::Ctm(const Scenario& s) {
     for (int j = node.on_begin; j < node.on_end; ++j) node.general |= exit_begin_[j + 1] > exit_begin_[j];
     if (node.off_end - node.off_begin >= 64)
       bad(s, "node " + std::to_string(i) + " has more than 63 off-ramps");
-    if (i == 0 || i == N || node.on_end > node.on_begin || node.off_end > node.off_begin)
+    if (i == 0 || i == N || node.on_end > node.on_begin || node.off_end > node.off_begin ||
+        s.multi_class())
       special_.push_back(node);
     const std::size_t inputs = 1 + node.on_end - node.on_begin, outputs = 1 + node.off_end - node.off_begin;
     max_cells = std::max(max_cells, inputs * outputs);
@@ -154,6 +157,7 @@ Ctm::Ctm(const Scenario& s) {
   w_beta_.assign(max_cells, 0.0);
   for (auto* w : {&w_supply_, &w_known_, &w_demand_, &w_ratio_}) w->assign(max_outputs, 0.0);
   w_send_.assign(max_inputs, 0.0);
+  if (s.multi_class()) init_multi_class(s);
   reset();
 }
 
@@ -165,12 +169,18 @@ void Ctm::reset() {
   std::fill(out_vph_.begin(), out_vph_.end(), 0.0);
   upstream_queue_ = 0;
   totals_ = CtmTotals{};
+  for (auto* v : {&mc_.n, &mc_.queue, &mc_.upstream, &mc_.hov_total})
+    std::fill(v->begin(), v->end(), 0.0);
 }
 
-void Ctm::set_state(span<const double> vehicles, span<const double> queues) {
+void Ctm::set_state(span<const double> vehicles, span<const double> queues,
+                    span<const double> hov_vehicles) {
   if (vehicles.size() != n_.size() || queues.size() != queue_.size())
     throw InputError("Ctm::set_state: expected " + std::to_string(n_.size()) + " cells and " +
                      std::to_string(queue_.size()) + " queues");
+  if (!hov_vehicles.empty() && hov_vehicles.size() != num_hov_cells())
+    throw InputError("Ctm::set_state: expected " + std::to_string(num_hov_cells()) +
+                     " HOV cells, got " + std::to_string(hov_vehicles.size()));
   for (std::size_t i = 0; i < n_.size(); ++i) {
     if (!(vehicles[i] >= 0 && vehicles[i] <= njam_[i]))
       throw InputError("Ctm::set_state: cell " + std::to_string(i) + " vehicles out of [0, jam]");
@@ -181,6 +191,30 @@ void Ctm::set_state(span<const double> vehicles, span<const double> queues) {
       throw InputError("Ctm::set_state: queue " + std::to_string(j) + " must be finite and >= 0");
     queue_[j] = queues[j];
   }
+  if (!multi_) return;
+  const std::size_t N = n_.size(), C = static_cast<std::size_t>(mc_.types);
+  for (std::size_t h = 0; h < num_hov_cells(); ++h) {
+    const double v = hov_vehicles.empty() ? 0.0 : hov_vehicles[h];
+    if (!(v >= 0 && v <= njam_[N + h]))
+      throw InputError("Ctm::set_state: HOV cell " + std::to_string(h) + " vehicles out of [0, jam]");
+    mc_.hov_total[h] = v;
+  }
+  // Every cell and queue takes the mainline demand's mix at the day start.
+  for (std::size_t c = 0; c < C; ++c) {
+    const Profile& p = mc_.mix[c];
+    double sum = 0;
+    for (std::size_t d = 0; d < C; ++d) sum += mc_.mix[d].at(mix_time_s_);
+    const double share = sum > 0 ? p.at(mix_time_s_) / sum : 1.0 / C;
+    for (std::size_t i = 0; i < N; ++i) mc_.n[i * C + c] = n_[i] * share;
+    for (std::size_t h = 0; h < num_hov_cells(); ++h) mc_.n[(N + h) * C + c] = mc_.hov_total[h] * share;
+    for (std::size_t j = 0; j < queue_.size(); ++j) mc_.queue[j * C + c] = queue_[j] * share;
+    mc_.upstream[c] = upstream_queue_ * share;
+  }
+}
+
+double Ctm::vehicles_of_type(std::size_t cell, int type) const {
+  if (!multi_) return n_.at(cell);
+  return mc_.n.at(cell * static_cast<std::size_t>(mc_.types) + static_cast<std::size_t>(type));
 }
 
 void Ctm::set_demand_factors(span<const double> factors) {
@@ -198,6 +232,7 @@ void Ctm::set_demand_factors(span<const double> factors) {
 double Ctm::vehicles_on_cells() const {
   double s = 0;
   for (double v : n_) s += v;
+  for (double v : mc_.hov_total) s += v;
   return s;
 }
 
@@ -213,6 +248,10 @@ void Ctm::step(double t_s, span<const double> rate_vph) {
     throw InputError("Ctm::step: " + std::to_string(rate_vph.size()) +
                      " metering rates for " + std::to_string(R) +
                      " on-ramps (give one per on-ramp, in scenario order, or none)");
+  if (multi_) {
+    step_multi_class(t_s, rate_vph);
+    return;
+  }
   const double h = dt_s_ / 3600.0;
   const double* n = n_.data();
   // Queue time is counted on the state at the start of the step (like the cells below).

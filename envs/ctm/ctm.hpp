@@ -12,10 +12,19 @@
 // boundary queue for i = 0) and the on-ramps of cell i; its outputs are cell i (the exit for
 // i = N, unlimited supply) and the off-ramps of cell i-1. State lives in contiguous arrays and
 // step() does not allocate.
+//
+// HOV lanes and vehicle types (Scenario::multi_class()): every cell and queue holds vehicles per
+// type, each cell sends its types in proportion to what it holds, an HOV cell runs beside its
+// mainline cell with its own diagram, and every node is a multi-commodity proportional node
+// whose inputs are the general-purpose and HOV cells upstream and its on-ramps, and whose
+// outputs are the two cells downstream and its off-ramps, with split ratios per input and type
+// (multi_class.cpp). vehicles() and the per-cell accessors stay those of the general-purpose
+// cells; the totals count the HOV cells too.
 #include <cstdint>
 #include <vector>
 
 #include "core/span.hpp"
+#include "envs/ctm/multi_class.hpp"
 #include "envs/scenario/scenario.hpp"
 
 namespace lwrl {
@@ -47,8 +56,11 @@ class Ctm {
   // InputError.
   void step(double t_s, span<const double> metering_rate_vph);
 
-  // Sets vehicles per cell and per on-ramp queue (tests, warm starts); sizes must match.
-  void set_state(span<const double> vehicles, span<const double> queues);
+  // Sets vehicles per cell and per on-ramp queue (tests, warm starts); sizes must match. With
+  // HOV cells, hov_vehicles gives theirs (empty: none); vehicle types take the mainline demand's
+  // mix at the scenario's day start.
+  void set_state(span<const double> vehicles, span<const double> queues,
+                 span<const double> hov_vehicles = {});
 
   // Multiplies the demand of each source: factors[0] the mainline, factors[1 + j] on-ramp j.
   void set_demand_factors(span<const double> factors);
@@ -58,12 +70,19 @@ class Ctm {
   std::size_t num_cells() const { return n_.size(); }
   std::size_t num_on_ramps() const { return queue_.size(); }
   std::size_t num_off_ramps() const { return off_cell_.size(); }
+  std::size_t num_hov_cells() const { return mc_.hov_beside.size(); }
+  int num_vehicle_types() const { return mc_.types; }
 
   // State now.
   span<const double> vehicles() const { return n_; }          // per cell
   span<const double> queues() const { return queue_; }        // per on-ramp (veh)
   double upstream_queue() const { return upstream_queue_; }   // mainline source queue (veh)
-  double vehicles_on_cells() const;
+  double vehicles_on_cells() const;  // general-purpose and HOV cells
+  span<const double> hov_vehicles() const { return mc_.hov_total; }  // per HOV cell
+  int hov_beside(std::size_t h) const { return mc_.hov_beside[h]; }
+  // Vehicles of one type on a cell (0..N-1 general purpose, N + h HOV cell h); with one type,
+  // vehicles() of the cell.
+  double vehicles_of_type(std::size_t cell, int type) const;
   double vehicles_in_queues() const;
   // Flows of the last step, veh/h.
   span<const double> on_ramp_flow_vph() const { return on_flow_vph_; }
@@ -87,9 +106,17 @@ class Ctm {
   // The proportional node model with every input's split ratios, unknown ones solved
   // (general_node.cpp).
   void step_general_node(const Node& nd, double t_s);
+  // The multi-class model (multi_class.cpp): layout from the scenario, one step, one node.
+  void init_multi_class(const Scenario& s);
+  void step_multi_class(double t_s, span<const double> rate_vph);
+  void multi_class_node(const Node& nd, double t_s);
+  void sync_multi_class_totals();
+  bool multi_ = false;
+  double mix_time_s_ = 0;  // time of day whose demand mix set_state gives the cells
   double dt_s_;
   // Cell parameters, per step and in vehicles: vf dt / L, w dt / L, capacity x dt (all lanes),
-  // the dropped capacity, critical and jam vehicles, length and free-flow time.
+  // the dropped capacity, critical and jam vehicles, length and free-flow time (N general-
+  // purpose cells, then the HOV cells).
   std::vector<double> vf_frac_, w_frac_, cap_, cap_dropped_, ncrit_, njam_, length_m_, tff_s_;
   // Cell state and per-step work arrays.
   std::vector<double> n_, send_, recv_, in_, out_, out_vph_;
@@ -115,6 +142,7 @@ class Ctm {
   std::vector<OnRamp> on_ramps_;
   std::vector<OffRamp> off_ramps_;
   CtmTotals totals_;
+  MultiClassState mc_;
 };
 
 }  // namespace lwrl

@@ -33,6 +33,7 @@ FreewayConfig FreewayConfig::read(const Config& env, const FreewayConfig& defaul
   c.scenario_base_dir = env.get<std::string>("scenario_base_dir", c.scenario_base_dir);
   c.mainline_start = env.get<std::string>("mainline_start", c.mainline_start);
   c.mainline_end = env.get<std::string>("mainline_end", c.mainline_end);
+  c.hov_lanes = env.choice("hov_lanes", c.hov_lanes, {"lane_group", "merged"});
   c.start_s = env.get<double>("start_s", c.start_s, between(0, 7 * 86400.0));
   if (auto w = env.maybe<double>("warmup_s", non_negative())) c.warmup_s = *w;
   c.duration_s = env.get<double>("duration_s", c.duration_s, positive());
@@ -50,6 +51,7 @@ BeatsImportOptions FreewayConfig::beats_options() const {
   BeatsImportOptions o;
   o.mainline_start = mainline_start;
   o.mainline_end = mainline_end;
+  o.hov = hov_lanes == "merged" ? BeatsHov::merged : BeatsHov::lane_group;
   return o;
 }
 
@@ -172,7 +174,9 @@ void Freeway::reset(uint64_t seed, span<float> obs) {
   ctm_.reset();
   if (from_initial_) {
     const std::vector<double> no_queues(scenario_.on_ramps.size(), 0.0);
-    ctm_.set_state(scenario_.initial_vehicles, no_queues);
+    std::vector<double> hov;
+    for (const HovCell& h : scenario_.hov_cells) hov.push_back(h.initial_vehicles);
+    ctm_.set_state(scenario_.initial_vehicles, no_queues, hov);
   }
   t_s_ = config_.start_s - warmup_s_;
   advance(warmup_s_, false);  // warm-up without metering

@@ -29,6 +29,7 @@ struct FreewayConfig {
   // BeATS files whose mainline branches: the link ids it starts / ends with (empty: the
   // longest path of Freeway links; envs/scenario/beats_topology.hpp).
   std::string mainline_start, mainline_end;
+  std::string hov_lanes = "lane_group";  // HOV links beside the mainline: lane_group | merged
   BeatsImportOptions beats_options() const;
   double start_s = 12.0 * 3600;       // control period start (time of day)
   // Unmetered warm-up before start_s. NaN (default): from the scenario's day_start_s (and its

@@ -1,15 +1,17 @@
-// The BeATS importer: HOV links merged into the mainline cells beside them, and each mainline
-// link's fundamental diagram (BeATS defaults where the file gives none).
+// The BeATS importer: the HOV links beside the mainline (a lane group of their own,
+// beats_lane_groups.cpp, or merged into the mainline cells beside them), and each link's
+// fundamental diagram (BeATS defaults where the file gives none).
 #include "envs/scenario/beats_importer.hpp"
 
 #include <cmath>
 
+#include "envs/scenario/merged_lanes.hpp"
 #include "envs/scenario/validate.hpp"
 
 namespace lwrl::beats_detail {
 
-// HOV links beside the mainline are merged into it; links the freeway model has no place
-// for (streets, HOV links elsewhere) are left out.
+// HOV links beside the mainline are found; links the freeway model has no place for
+// (streets, HOV links elsewhere) are left out.
 void Importer::classify_links() {
   std::vector<const BeatsLink*> merged, dropped;
   for (const BeatsLink& l : net_.links) {
@@ -17,7 +19,7 @@ void Importer::classify_links() {
       auto b = node_x_.find(l.begin_node), e = node_x_.find(l.end_node);
       if (b != node_x_.end() && e != node_x_.end() && b->second < e->second) {
         merged.push_back(&l);
-        merged_.insert(l.id);
+        hov_beside_.insert(l.id);
         for (std::size_t k = 0; k < chain_.size(); ++k) {
           const double x0 = node_x_[chain_[k]->begin_node], x1 = node_x_[chain_[k]->end_node];
           if (x0 >= b->second - 1e-9 && x1 <= e->second + 1e-9) hov_over_[k].push_back(&l);
@@ -32,11 +34,20 @@ void Importer::classify_links() {
     }
     dropped_.insert(l.id);
   }
-  if (!merged.empty())
+  std::sort(merged.begin(), merged.end(), [&](const BeatsLink* a, const BeatsLink* b) {
+    return node_x_.at(a->begin_node) < node_x_.at(b->begin_node);
+  });
+  hov_links_ = merged;
+  if (!merged.empty() && opt_.hov == BeatsHov::lane_group)
+    warn(merged.front()->line,
+         std::to_string(merged.size()) + " HOV link(s) run beside the mainline (" +
+             join_ids(merged) + "): HOV cells of their own beside the mainline cells, entered "
+             "and left as the file's split ratios say (hov: merged puts them in the mainline)");
+  if (!merged.empty() && opt_.hov == BeatsHov::merged)
     warn(merged.front()->line,
          std::to_string(merged.size()) + " HOV link(s) run beside the mainline (" +
              join_ids(merged) + "): merged into its cells, whose lanes and capacity are the "
-             "general-purpose and HOV ones together (the freeway model has one vehicle class)");
+             "general-purpose and HOV ones together (hov: merged, one vehicle type)");
   if (!dropped.empty())
     warn(dropped.front()->line,
          std::to_string(dropped.size()) + " link(s) are not part of the freeway corridor (" +
@@ -50,6 +61,14 @@ void Importer::classify_links() {
 // speeds of the general-purpose lanes.
 Cell Importer::link_cell(std::size_t k) {
   const BeatsLink& l = *chain_[k];
+  const Cell c = link_diagram(l);
+  auto hov = hov_over_.find(k);
+  if (hov == hov_over_.end() || opt_.hov == BeatsHov::lane_group) return one_wave_speed(c, l);
+  return merge_hov(c, l, hov->second);
+}
+
+// A link's own fundamental diagram (BeATS defaults where the file gives none).
+Cell Importer::link_diagram(const BeatsLink& l) {
   Cell c;
   c.lanes = l.lanes;
   c.length_m = l.length_m;
@@ -70,23 +89,14 @@ Cell Importer::link_cell(std::size_t k) {
   } else {
     no_fd_.push_back(&l);
   }
-  auto hov = hov_over_.find(k);
-  if (hov == hov_over_.end()) return one_wave_speed(c, l);
-  double lanes = c.lanes, cap = c.capacity_vph_per_lane * c.lanes;
-  double jam = c.jam_density_vpkm_per_lane * c.lanes;
-  for (const BeatsLink* h : hov->second) {
-    const BeatsFd* f = fd_of(*h);
-    if (!f) no_fd_.push_back(h);
-    lanes += h->lanes;
-    cap += capacity_per_lane(*h) * h->lanes;
-    const double hj = f && !std::isnan(f->jam_density_vpkm_per_lane) ? f->jam_density_vpkm_per_lane
-                                                                     : c.jam_density_vpkm_per_lane;
-    jam += hj * h->lanes;
-  }
-  c.lanes = lanes;
-  c.capacity_vph_per_lane = cap / lanes;
-  if (c.jam_density_vpkm_per_lane > 0) c.jam_density_vpkm_per_lane = jam / lanes;
-  return one_wave_speed(c, l);
+  return c;
+}
+
+// The HOV lanes beside mainline link l merged into its cell: lanes and capacity summed.
+Cell Importer::merge_hov(Cell c, const BeatsLink& l, const std::vector<const BeatsLink*>& beside) {
+  std::vector<Cell> hov;
+  for (const BeatsLink* h : beside) hov.push_back(link_diagram(*h));
+  return one_wave_speed(merged_cell(c, hov), l);
 }
 
 // One congested wave speed per cell (scenario.hpp): a jam density alone defines it,

@@ -26,11 +26,13 @@ Scenario Importer::run() {
   find_chain();
   classify_links();
   make_cells(s);
+  make_hov_cells(s);
   estimate_offramp_splits();
   attach_ramps(s);
   compose_shared_nodes(s);
   initial_state(s);
   sort_ramps_by_cell(s);
+  make_lane_choices(s);
   summary_warnings();
   return s;
 }
@@ -173,7 +175,8 @@ void Importer::initial_state(Scenario& s) {
   bool any = false;
   for (std::size_t k = 0; k < chain_.size(); ++k) {
     std::vector<const BeatsLink*> here = {chain_[k]};
-    if (hov_over_.count(k)) for (const BeatsLink* h : hov_over_.at(k)) here.push_back(h);
+    if (hov_over_.count(k) && !lane_groups())
+      for (const BeatsLink* h : hov_over_.at(k)) here.push_back(h);
     for (const BeatsLink* l : here) {
       auto it = net_.initial_density_vpkm.find(l->id);
       if (it == net_.initial_density_vpkm.end()) continue;
@@ -181,6 +184,10 @@ void Importer::initial_state(Scenario& s) {
       any = any || it->second > 0;
     }
   }
+  if (lane_groups())
+    for (const BeatsLink* h : hov_links_)
+      if (auto it = net_.initial_density_vpkm.find(h->id); it != net_.initial_density_vpkm.end() && it->second > 0)
+        any = true;
   if (any) {
     s.day_start_s = net_.initial_density_time_s;
     std::vector<double> begin(chain_.size());
@@ -202,6 +209,14 @@ void Importer::initial_state(Scenario& s) {
       s.initial_vehicles.push_back(veh);
       x = b;
     }
+    for (std::size_t h = 0; h < s.hov_cells.size(); ++h) {
+      HovCell& c = s.hov_cells[h];
+      auto it = net_.initial_density_vpkm.find(hov_cell_link_[h]->id);
+      const double veh = it == net_.initial_density_vpkm.end() ? 0.0 : it->second * c.cell.length_m / 1000;
+      const double jam = c.cell.jam_density() * c.cell.lanes * c.cell.length_m / 1000;
+      if (veh > jam) ++capped;
+      c.initial_vehicles = std::min(veh, jam);
+    }
     if (capped > 0)
       warn(net_.initial_density_line, "initial densities above jam density on " +
                                           std::to_string(capped) + " cell(s): capped at jam density");
@@ -216,9 +231,12 @@ void Importer::summary_warnings() {
   if (net_.vehicle_types > 1) {
     std::string names;
     for (const std::string& n : net_.vehicle_type_names) names += (names.empty() ? "" : ", ") + n;
-    warn(net_.vehicle_types_line, std::to_string(net_.vehicle_types) + " vehicle types (" + names +
-                                      "): demands summed, split ratios averaged over them (the "
-                                      "freeway model has one vehicle class)");
+    warn(net_.vehicle_types_line,
+         std::to_string(net_.vehicle_types) + " vehicle types (" + names + "): " +
+             (lane_groups() ? "each with its own demand and lane choices into the HOV lanes; "
+                              "off-ramp split ratios averaged over them"
+                            : "demands summed, split ratios averaged over them (one vehicle "
+                              "type without HOV lanes of their own)"));
   }
   if (!wave_repaired_.empty()) {
     std::sort(wave_repaired_.begin(), wave_repaired_.end());

@@ -18,10 +18,18 @@ namespace lwrl {
 //             own lanes and diagram; ramps exactly at link boundaries (on 210E: 138 cells).
 enum class BeatsRegrid { uniform, per_link };
 
+// HOV links that run beside the mainline:
+//   lane_group: HOV cells of their own beside the mainline cells, with their diagrams, each
+//               vehicle type's demand and lane choices (split ratios into the HOV links), as
+//               BeATS runs them (docs/ctm.md, "HOV lanes and vehicle types");
+//   merged:     merged into the mainline cells (lanes and capacity summed), one vehicle type.
+enum class BeatsHov { lane_group, merged };
+
 struct BeatsImportOptions {
   double cell_length_m = 200.0;
   double sim_dt_s = 4.0;
   BeatsRegrid regrid = BeatsRegrid::uniform;
+  BeatsHov hov = BeatsHov::lane_group;
   // Where the mainline branches or several chains exist: the link ids it must start / end with
   // (empty: the longest path, beats_topology.hpp).
   std::string mainline_start, mainline_end;

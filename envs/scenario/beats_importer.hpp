@@ -45,7 +45,16 @@ class Importer {
   void initial_state(Scenario& s);
   void summary_warnings();
   void classify_links();
+  Cell link_diagram(const BeatsLink& l);
   Cell link_cell(std::size_t k);
+  Cell merge_hov(Cell c, const BeatsLink& l, const std::vector<const BeatsLink*>& beside);
+  // HOV lanes as a lane group of their own (beats_lane_groups.cpp).
+  bool lane_groups() const;
+  void make_hov_cells(Scenario& s);
+  void make_lane_choices(Scenario& s);
+  std::vector<Profile> demand_by_type(const BeatsLink& l, const std::string& begin_node) const;
+  const BeatsSplit* split_of(const std::string& node, const std::string& in,
+                             const std::string& out, int type) const;
   Cell one_wave_speed(Cell c, const BeatsLink& l);
   Profile demand_into(const BeatsLink& l, const std::string& begin_node) const;
   Profile mainline_demand() const;
@@ -91,7 +100,9 @@ class Importer {
   std::vector<const BeatsLink*> chain_, no_fd_, wave_repaired_, off_path_ramps_;
   std::map<std::string, std::string> exit_node_;  // off-ramp name -> BeATS node it leaves at
   std::map<std::string, int> exit_line_;          // off-ramp name -> line of its link
-  std::set<std::string> merged_, dropped_;
+  std::set<std::string> hov_beside_, dropped_;   // HOV links beside the mainline; left out
+  std::vector<const BeatsLink*> hov_links_;       // HOV links beside, upstream to downstream
+  std::vector<const BeatsLink*> hov_cell_link_;   // per HOV cell, its link
   std::map<std::size_t, std::vector<const BeatsLink*>> hov_over_;  // chain index -> HOV beside
   std::map<std::string, Profile> estimated_;    // off-ramp -> split from its flow
   std::map<std::string, double> node_x_;        // mainline node -> position (m)

@@ -12,9 +12,9 @@ namespace lwrl::beats_detail {
 NodeSplits Importer::splits_at(const std::string& node, int line) {
   std::vector<NodeLink> inputs, outputs;
   for (const BeatsLink& l : net_.links)
-    if (l.end_node == node && (on_chain(l) || merged_.count(l.id))) inputs.push_back({l.id, l.lanes});
+    if (l.end_node == node && (on_chain(l) || hov_beside_.count(l.id))) inputs.push_back({l.id, l.lanes});
   for (const BeatsLink* o : links_from(node))
-    outputs.push_back({o->id, capacity_per_lane(*o) * o->lanes, on_chain(*o) || merged_.count(o->id) > 0});
+    outputs.push_back({o->id, capacity_per_lane(*o) * o->lanes, on_chain(*o) || hov_beside_.count(o->id) > 0});
   NodeSplits ns = node_splits(net_, node, inputs, outputs, warnings_);
   unknown_filled_ += ns.unknown_filled;
   if (ns.unknown_filled > 0 && unknown_nodes_++ == 0) unknown_line_ = line;

@@ -33,7 +33,7 @@ Profile Importer::demand_into(const BeatsLink& l, const std::string& begin_node)
 Profile Importer::mainline_demand() const {
   Profile p = demand_into(*chain_.front(), head_node_);
   for (const BeatsLink& h : net_.links)
-    if (merged_.count(h.id) && h.begin_node == head_node_ && net_.demand_vph.count(h.id))
+    if (hov_beside_.count(h.id) && h.begin_node == head_node_ && net_.demand_vph.count(h.id))
       p = add_profiles(p, net_.demand_vph.at(h.id));
   return p;
 }
@@ -89,7 +89,7 @@ std::vector<RampExit> Importer::ramp_exits(const BeatsLink& on) {
   std::vector<NodeLink> outputs;
   bool any_exit = false;
   for (const BeatsLink* o : links_from(node)) {
-    outputs.push_back({o->id, capacity_per_lane(*o) * o->lanes, on_chain(*o) || merged_.count(o->id) > 0});
+    outputs.push_back({o->id, capacity_per_lane(*o) * o->lanes, on_chain(*o) || hov_beside_.count(o->id) > 0});
     any_exit = any_exit || (o->type == LinkType::OffRamp && !dropped_.count(o->id));
   }
   if (!rows || !any_exit) return exits;
@@ -146,7 +146,7 @@ void Importer::attach_ramps(Scenario& s) {
   const int n = static_cast<int>(s.cells.size());
   std::map<std::string, NodeSplits> at_node;
   for (const BeatsLink& l : net_.links) {
-    if (is_mainline(l) || merged_.count(l.id) || dropped_.count(l.id)) continue;
+    if (is_mainline(l) || hov_beside_.count(l.id) || dropped_.count(l.id)) continue;
     if (l.type == LinkType::Source) {
       bool feeds = l.end_node == head_node_ || mainline_.off_path_nodes.count(l.end_node) > 0;
       for (const BeatsLink& r : net_.links)
@@ -172,6 +172,7 @@ void Importer::attach_ramps(Scenario& s) {
       r.lanes = l.lanes;
       r.capacity_vph = ramp_capacity_vph(l);
       r.demand_vph = demand_into(l, l.begin_node);
+      r.demand_by_type_vph = demand_by_type(l, l.begin_node);
       const std::string problem = profile_problem(r.demand_vph, 0, HUGE_VAL, "demand");
       if (!problem.empty()) fail(l, problem);
       r.exits = ramp_exits(l);
@@ -202,6 +203,12 @@ void Importer::attach_ramps(Scenario& s) {
   // Mainline demand: on the head link, the Source feeding its upstream node or an HOV link
   // beside it.
   s.mainline_demand_vph = mainline_demand();
+  s.mainline_demand_by_type_vph = demand_by_type(*chain_.front(), head_node_);
+  for (const BeatsLink& h : net_.links)
+    if (hov_beside_.count(h.id) && h.begin_node == head_node_ && net_.demand_by_type_vph.count(h.id))
+      for (std::size_t c = 0; c < s.mainline_demand_by_type_vph.size(); ++c)
+        s.mainline_demand_by_type_vph[c] =
+            add_profiles(s.mainline_demand_by_type_vph[c], net_.demand_by_type_vph.at(h.id)[c]);
   const std::string problem = profile_problem(s.mainline_demand_vph, 0, HUGE_VAL, "demand");
   if (!problem.empty()) fail(*chain_.front(), problem);
   // Demand on a Freeway link inside the mainline enters there: an unmetered inflow into the

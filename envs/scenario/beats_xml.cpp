@@ -91,6 +91,7 @@ void Reader::read_vehicle_types(const pugi::xml_node& root) {
   auto add = [&](const pugi::xml_node& t) {
     if (names.empty()) net.vehicle_types_line = line_of(t);
     names.push_back(t.attribute("name").value());
+    net.vehicle_type_ids.push_back(t.attribute("id").value());
   };
   for (pugi::xml_node t : set(root, "VehicleTypeSet").children("vehicleType")) add(t);
   for (const char* tag : {"vehicleType", "vtype"})
@@ -205,6 +206,14 @@ bool canonical_type(const std::string& raw, LinkType& t) {
 namespace lwrl {
 
 using beats_detail::Reader;
+
+int BeatsNetwork::type_index(const std::string& key) const {
+  const auto colon = key.find(':');
+  if (colon != std::string::npos) return std::stoi(key.substr(colon + 1));
+  for (std::size_t k = 0; k < vehicle_type_ids.size(); ++k)
+    if (vehicle_type_ids[k] == key) return static_cast<int>(k);
+  return 0;
+}
 
 BeatsNetwork read_beats_xml(const std::string& path) {
   BeatsNetwork net;

@@ -52,6 +52,8 @@ struct BeatsNetwork {
   std::vector<BeatsLink> links;
   std::map<std::string, BeatsFd> fd;           // by link id (the last profile given for it)
   std::map<std::string, Profile> demand_vph;   // by link id, summed over vehicle types
+  // With several vehicle types: by link id, one profile per type (vehicle_type_names' order).
+  std::map<std::string, std::vector<Profile>> demand_by_type_vph;
   std::map<std::string, int> demand_line;      // by link id, for messages
   std::vector<BeatsSplit> splits;
   std::map<std::string, double> initial_density_vpkm;  // by link id, all lanes
@@ -59,6 +61,10 @@ struct BeatsNetwork {
   int initial_density_line = 0;
   int vehicle_types = 1, vehicle_types_line = 0;
   std::vector<std::string> vehicle_type_names;
+  std::vector<std::string> vehicle_type_ids;   // their id attributes, same order
+  // The index of a vehicle type as a split ratio or demand names it (its id; "id:t" or ":t" for
+  // the t-th value of a ':'-separated text); 0 where it names none.
+  int type_index(const std::string& key) const;
   bool has_actuators = false;                  // an ActuatorSet or ControllerSet names links
   std::set<std::string> actuated_links;        // links with a ramp meter / controller
   std::vector<std::string> warnings;           // repairs, "file:line: what was done"

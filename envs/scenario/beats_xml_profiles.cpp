@@ -61,9 +61,12 @@ void Reader::read_demands(const pugi::xml_node& root) {
       if (!(k >= 0)) fail(p, "knob must be non-negative");
     // Vehicle types: one <demand> child each, or ':'-separated values in one text.
     std::vector<std::vector<double>> rows;
+    std::vector<int> type_of;  // per value of a row, its vehicle type
     bool children = false;
     for (pugi::xml_node d : p.children("demand")) {
       children = true;
+      const pugi::xml_attribute id = d.attribute("vehicle_type_id");
+      type_of.push_back(id ? net.type_index(id.value()) : static_cast<int>(type_of.size()));
       const auto v = series(d, d.child_value());
       for (std::size_t k = 0; k < v.size(); ++k)
         for (double x : v[k])
@@ -86,6 +89,20 @@ void Reader::read_demands(const pugi::xml_node& root) {
       continue;
     }
     if (!(prof.dt_s > 0)) fail(p, "dt must be positive");
+    if (net.vehicle_types > 1) {
+      // One profile per type: the values of that type, times its knob.
+      std::vector<Profile> by_type(static_cast<std::size_t>(net.vehicle_types), prof);
+      for (std::size_t k = 0; k < rows.size(); ++k) {
+        for (Profile& q : by_type) q.values.push_back(0.0);
+        for (std::size_t t = 0; t < rows[k].size(); ++t) {
+          const int type = children ? type_of[std::min(t, type_of.size() - 1)] : static_cast<int>(t);
+          if (type < 0 || type >= net.vehicle_types) continue;
+          by_type[static_cast<std::size_t>(type)].values.back() +=
+              flow_vph(rows[k][t] * knobs[std::min(t, knobs.size() - 1)]);
+        }
+      }
+      net.demand_by_type_vph[link] = by_type;
+    }
     prof = summed(p, rows, knobs, prof);
     if (!net.demand_vph.emplace(link, prof).second)
       fail(p, "second demand profile for link " + link);

@@ -54,6 +54,9 @@ struct OnRamp {
   double queue_limit_veh = std::numeric_limits<double>::infinity();  // inf: unbounded queue
   Profile demand_vph;
   std::vector<RampExit> exits;  // empty: all of its flow joins the mainline
+  // Per vehicle type (Scenario::vehicle_types), the demand of that type; empty with one type.
+  // The CTM splits demand_vph (the authority) in these proportions.
+  std::vector<Profile> demand_by_type_vph;
 };
 
 struct OffRamp {
@@ -63,6 +66,31 @@ struct OffRamp {
   // Fraction of the cell's outflow that takes the off-ramp; NaN where unknown: the CTM solves it
   // every step from demand and supply (docs/ctm.md).
   Profile split;
+};
+
+// An HOV lane beside mainline cell `beside` (docs/ctm.md, "HOV lanes"): a cell of the same
+// length with its own lanes and diagram, a lane group of its own as BeATS runs it. Consecutive
+// HOV cells are joined; vehicles move between the two lane groups at the nodes.
+struct HovCell {
+  int beside = 0;
+  Cell cell;                      // length_m is the mainline cell's
+  double initial_vehicles = 0.0;  // at day_start_s
+};
+
+// At node `node` (upstream of mainline cell `node`), the share of one input's vehicles of one
+// type that enters the HOV cell there (BeATS's split ratio into the HOV link); the general-
+// purpose cell takes what the off-ramps and the HOV cell leave. NaN where unknown: the HOV and
+// general-purpose cells are then both unknown outputs, solved every step. Where a node has no
+// entry for an input and type, vehicles keep to their lane group: the general-purpose cell and
+// the on-ramps send none into the HOV cell, the HOV cell sends what the off-ramps leave on in
+// the HOV lane (into the general-purpose cell where the HOV lane ends).
+struct LaneChoice {
+  static constexpr int kFromGeneral = -1;  // the general-purpose cell upstream
+  static constexpr int kFromHov = -2;      // the HOV cell upstream
+  int node = 0;
+  int input = kFromGeneral;  // kFromGeneral, kFromHov, or an on-ramp's index
+  int type = 0;              // index into Scenario::vehicle_types
+  Profile to_hov;
 };
 
 struct Scenario {
@@ -78,6 +106,15 @@ struct Scenario {
   double day_start_s = std::numeric_limits<double>::quiet_NaN();
   // Vehicles on each cell at day_start_s; empty: an empty network.
   std::vector<double> initial_vehicles;
+  // Vehicle types (BeATS vehicleType names); empty or one name: one type, and nothing below.
+  std::vector<std::string> vehicle_types;
+  std::vector<Profile> mainline_demand_by_type_vph;  // empty, or one per type
+  // HOV lanes beside the mainline, ordered by `beside` (at most one per cell), and the lane
+  // choices at the nodes next to them. Empty: one lane group.
+  std::vector<HovCell> hov_cells;
+  std::vector<LaneChoice> lane_choices;
+  // HOV cells or several vehicle types: the CTM runs its multi-class step (docs/ctm.md).
+  bool multi_class() const { return !hov_cells.empty() || vehicle_types.size() > 1; }
   double length_m() const;
 };
 

@@ -14,10 +14,12 @@ struct ImportArgs {
   std::string xml, out;
   BeatsImportOptions options;
   std::string regrid = "uniform";
+  std::string hov = "lane_group";
 };
 
 int import_cmd(ImportArgs a) {
   a.options.regrid = a.regrid == "per_link" ? BeatsRegrid::per_link : BeatsRegrid::uniform;
+  a.options.hov = a.hov == "merged" ? BeatsHov::merged : BeatsHov::lane_group;
   std::vector<std::string> repairs;
   const Scenario s = import_beats(a.xml, a.options, &repairs);
   for (const std::string& r : repairs) std::cerr << "warning: " << r << "\n";
@@ -39,6 +41,10 @@ void add_import(CLI::App& app, Action& run) {
   c->add_option("--dt", a->options.sim_dt_s, "Simulation step (s)")->check(CLI::PositiveNumber);
   c->add_option("--regrid", a->regrid, "uniform (the paper's grid) or per_link")
       ->check(CLI::IsMember({"uniform", "per_link"}));
+  c->add_option("--hov", a->hov,
+                "HOV links beside the mainline: lane_group (lanes of their own, as BeATS runs "
+                "them) or merged (into the mainline cells, one vehicle type)")
+      ->check(CLI::IsMember({"lane_group", "merged"}));
   c->add_option("--mainline-start", a->options.mainline_start,
                 "Link id the mainline starts with, where the Freeway links branch or merge "
                 "(default: the longest path)");

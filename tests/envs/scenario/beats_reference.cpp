@@ -102,14 +102,23 @@ LwrlDay lwrl_day(const Scenario& s, const Reference& ref) {
   }
   LwrlDay day;
   day.critical_veh.assign(L, 0.0);
+  // An HOV cell counts on the links of the mainline cell beside it.
+  std::vector<int> hov_of(N, -1);
+  for (std::size_t h = 0; h < ctm.num_hov_cells(); ++h) hov_of[static_cast<std::size_t>(ctm.hov_beside(h))] = static_cast<int>(h);
   for (std::size_t j = 0; j < N; ++j)
-    for (auto [k, w] : links_of[j]) day.critical_veh[k] += ctm.critical_vehicles(j) * w;
+    for (auto [k, w] : links_of[j]) {
+      day.critical_veh[k] += ctm.critical_vehicles(j) * w;
+      if (hov_of[j] >= 0) day.critical_veh[k] += ctm.critical_vehicles(N + static_cast<std::size_t>(hov_of[j])) * w;
+    }
   const double from = 12 * 3600.0, to = 16 * 3600.0, dt = ctm.dt();
   const double interval = 300, first = ref.beats.interval_start_s.front();
   const double end = ref.beats.interval_start_s.back() + interval;
   double t = std::isfinite(s.day_start_s) ? s.day_start_s : 0.0;
-  if (!s.initial_vehicles.empty())
-    ctm.set_state(s.initial_vehicles, std::vector<double>(ctm.num_on_ramps(), 0.0));
+  if (!s.initial_vehicles.empty()) {
+    std::vector<double> hov;
+    for (const HovCell& h : s.hov_cells) hov.push_back(h.initial_vehicles);
+    ctm.set_state(s.initial_vehicles, std::vector<double>(ctm.num_on_ramps(), 0.0), hov);
+  }
   day.field.interval_start_s = ref.beats.interval_start_s;
   day.field.veh.assign(ref.beats.veh.size(), std::vector<double>(L, 0.0));
   std::vector<int> steps(ref.beats.veh.size(), 0);
@@ -130,8 +139,10 @@ LwrlDay lwrl_day(const Scenario& s, const Reference& ref) {
     if (i >= steps.size()) continue;
     ++steps[i];
     const auto n = ctm.vehicles();
+    const auto hv = ctm.hov_vehicles();
     for (std::size_t j = 0; j < N; ++j)
-      for (auto [k, w] : links_of[j]) day.field.veh[i][k] += n[j] * w;
+      for (auto [k, w] : links_of[j])
+        day.field.veh[i][k] += (n[j] + (hov_of[j] >= 0 ? hv[static_cast<std::size_t>(hov_of[j])] : 0.0)) * w;
   }
   for (std::size_t i = 0; i < steps.size(); ++i)
     for (double& v : day.field.veh[i]) v /= std::max(1, steps[i]);

@@ -15,6 +15,7 @@
 
 #include "core/error.hpp"
 #include "envs/scenario/beats_import.hpp"
+#include "envs/scenario/merged_lanes.hpp"
 #include "envs/scenario/yaml_io.hpp"
 
 using namespace lwrl;
@@ -321,10 +322,10 @@ namespace {
 
 // Imports `xml` written to a scratch file; the repairs come back in `warnings`.
 Scenario import_text(const std::string& xml, std::vector<std::string>& warnings,
-                     const std::string& name = "repair.xml") {
+                     const std::string& name = "repair.xml", const BeatsImportOptions& o = {}) {
   const std::string p = (temp_dir() / name).string();
   std::ofstream(p) << xml;
-  return import_beats(p, {}, &warnings);
+  return import_beats(p, o, &warnings);
 }
 
 std::string fd_xml(const std::string& link, const std::string& attrs) {
@@ -412,22 +413,57 @@ TEST(BeatsImport, ALaterDiagramReplacesAnEarlierOne) {
   EXPECT_TRUE(any_has(w, ":14: a second fundamental diagram for link 1 replaces the one at line 13"));
 }
 
+// Freeway 1 (2 lanes x 2400) with HOV 5 beside it (2 lanes x 1500), from the head node.
+const std::vector<std::string> kHovLine = {"1 Freeway 1 2 400", "2 Freeway 2 3 400", "5 HOV 1 2 400",
+                                           "3 On-Ramp 9 2 100", "4 Off-Ramp 2 8 100"};
+const std::string kHovFd =
+    "<FundamentalDiagramSet>" + fd_xml("5", "capacity=\"0.41666666666666667\"") + "</FundamentalDiagramSet>";
+
 TEST(BeatsImport, HovLinksBesideTheMainlineAreMergedIntoItsCells) {
-  // Freeway 1 (2 lanes x 2400) with HOV 5 beside it (2 lanes x 1500): 4 lanes, 7800 veh/h.
+  // hov: merged: 4 lanes, 7800 veh/h.
   std::vector<std::string> w;
-  const Scenario s = import_text(
-      corridor_xml({"1 Freeway 1 2 400", "2 Freeway 2 3 400", "5 HOV 1 2 400", "3 On-Ramp 9 2 100",
-                    "4 Off-Ramp 2 8 100"},
-                   "<FundamentalDiagramSet>" + fd_xml("5", "capacity=\"0.41666666666666667\"") +
-                       "</FundamentalDiagramSet>"),
-      w);
+  BeatsImportOptions o;
+  o.hov = BeatsHov::merged;
+  const Scenario s = import_text(corridor_xml(kHovLine, kHovFd), w, "repair.xml", o);
   ASSERT_EQ(s.cells.size(), 4u);
+  EXPECT_TRUE(s.hov_cells.empty());
   for (int i : {0, 1}) {
     EXPECT_EQ(s.cells[i].lanes, 4);
     EXPECT_NEAR(s.cells[i].capacity_vph_per_lane * s.cells[i].lanes, 2 * 2400 + 2 * 1500, 1e-6);
   }
   EXPECT_EQ(s.cells[2].lanes, 2);
   EXPECT_TRUE(any_has(w, "1 HOV link(s) run beside the mainline (5): merged into its cells"));
+}
+
+TEST(BeatsImport, HovLinksBesideTheMainlineAreHovCellsOfTheirOwn) {
+  // The default, hov: lane_group: HOV cells of 2 lanes x 1500 beside the HOV link's two cells;
+  // at the head node, where the HOV link begins, the file gives no ratio into it: unknown.
+  std::vector<std::string> w;
+  const Scenario s = import_text(corridor_xml(kHovLine, kHovFd), w);
+  ASSERT_EQ(s.cells.size(), 4u);
+  ASSERT_EQ(s.hov_cells.size(), 2u);
+  for (int i : {0, 1}) {
+    EXPECT_EQ(s.cells[i].lanes, 2);
+    EXPECT_EQ(s.hov_cells[i].beside, i);
+    EXPECT_EQ(s.hov_cells[i].cell.lanes, 2);
+    EXPECT_NEAR(s.hov_cells[i].cell.capacity_vph_per_lane, 1500, 1e-6);
+    EXPECT_DOUBLE_EQ(s.hov_cells[i].cell.length_m, s.cells[i].length_m);
+  }
+  ASSERT_EQ(s.lane_choices.size(), 1u);
+  EXPECT_EQ(s.lane_choices[0].node, 0);
+  EXPECT_EQ(s.lane_choices[0].input, LaneChoice::kFromGeneral);
+  EXPECT_TRUE(std::isnan(s.lane_choices[0].to_hov.values[0]));
+  EXPECT_TRUE(any_has(w, "1 HOV link(s) run beside the mainline (5): HOV cells of their own"));
+  // The merged corridor of the lane groups is the merged import.
+  BeatsImportOptions o;
+  o.hov = BeatsHov::merged;
+  std::vector<std::string> w2;
+  const Scenario m = import_text(corridor_xml(kHovLine, kHovFd), w2, "repair.xml", o);
+  const Scenario g = with_hov_merged(s);
+  for (std::size_t i = 0; i < m.cells.size(); ++i) {
+    EXPECT_DOUBLE_EQ(g.cells[i].lanes, m.cells[i].lanes);
+    EXPECT_NEAR(g.cells[i].capacity_vph_per_lane, m.cells[i].capacity_vph_per_lane, 1e-9);
+  }
 }
 
 TEST(BeatsImport, OffRampFlowsBecomeSplitsOfTheFreeFlowMainlineFlow) {

@@ -1,9 +1,8 @@
 // lwrl's CTM against BeATS runs of the same files (reference outputs in
 // $LWRL_BEATS_DIR/reference, else <source>/../shared/data/beats/reference; skipped when absent):
-// the unmetered day of the 210E file and of the I-680 N file (mainline + HOV lanes, which lwrl
-// merges into the mainline): VHT and VMT, the 5-minute density field, the start of congestion.
-// I-680 N is checked up to 14:55, when its split ratios bar SOVs from the HOV lanes: one merged
-// mainline cannot hold that (docs/ctm.md says what it costs after 14:55).
+// the unmetered day, 12:00-16:00, of the 210E file and of the I-680 N file (mainline + HOV
+// lanes, HOV cells of their own with SOVs barred from them from 14:55): VHT and VMT within 1 %,
+// the 5-minute density field within a relative RMS bound, the start of congestion within 10 min.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -27,6 +26,7 @@ struct Case {
   bool with_hov;
   double to_s;       // end of the checked window (from 12:00)
   double max_rms;    // bound on the density field's relative RMS difference
+  BeatsRegrid regrid = BeatsRegrid::uniform;
 };
 
 void compare(const Case& c) {
@@ -37,6 +37,10 @@ void compare(const Case& c) {
                                                  c.with_hov);
   std::vector<std::string> warnings;
   BeatsImportOptions o;
+  o.regrid = c.regrid;
+  // LWRL_REFERENCE_HOV=merged: the HOV lanes merged into the mainline, to measure what that costs.
+  if (const char* h = std::getenv("LWRL_REFERENCE_HOV"); h && std::string(h) == "merged")
+    o.hov = BeatsHov::merged;
   if (const char* r = std::getenv("LWRL_REFERENCE_REGRID"); r && std::string(r) == "per_link")
     o.regrid = BeatsRegrid::per_link;
   if (const char* l = std::getenv("LWRL_REFERENCE_CELL_M")) o.cell_length_m = std::atof(l);
@@ -87,9 +91,16 @@ TEST(BeatsReference, I210eDayMatchesBeats) {
   compare({"210E_generated.xml", "210E", false, 16 * 3600.0, 0.10});
 }
 
-// Until 14:55. The density field's RMS difference is 12.4 % here, above the 10 % that 210E
-// meets (the differences sit in the queues at miles 16.7-18.7); 13 % guards against a regression.
-TEST(BeatsReference, I680nMatchesBeatsUntilSovsAreBarredFromTheHovLanes) {
+// On the per-link grid (every link's own lanes) the density field is within 10 % (4.5 %).
+TEST(BeatsReference, I680nDayMatchesBeats) {
   compare({"corpus/ggomes__L0-planning__config__680N_+HOV+Aux_2013__680N_hov_aux_sr.xml",
-           "680N_hov_aux_sr", true, 14 * 3600.0 + 55 * 60, 0.13});
+           "680N_hov_aux_sr", true, 16 * 3600.0, 0.10, BeatsRegrid::per_link});
+}
+
+// The uniform 200 m grid (the default) gives each cell the lanes of the link covering most of
+// it, which smears I-680 N's auxiliary lanes: the density field is 11.8 % off, VHT and VMT
+// within 1 % (docs/ctm.md); 12.5 % guards against a regression.
+TEST(BeatsReference, I680nDayOnTheUniformGridMatchesBeatsTotals) {
+  compare({"corpus/ggomes__L0-planning__config__680N_+HOV+Aux_2013__680N_hov_aux_sr.xml",
+           "680N_hov_aux_sr", true, 16 * 3600.0, 0.125});
 }

@@ -110,7 +110,7 @@ class Ctm {
   void init_multi_class(const Scenario& s);
   void step_multi_class(double t_s, span<const double> rate_vph);
   void multi_class_node(const Node& nd, double t_s);
-  void sync_multi_class_totals();
+  void plain_node(std::size_t i);
   bool multi_ = false;
   double mix_time_s_ = 0;  // time of day whose demand mix set_state gives the cells
   double dt_s_;

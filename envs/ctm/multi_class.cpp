@@ -118,6 +118,19 @@ void Ctm::init_multi_class(const Scenario& s) {
     mc_.choice_of[(static_cast<std::size_t>(mc_.slot_begin[l.node] + slot)) * C + l.type] = static_cast<int>(mc_.choice.size());
     mc_.choice.push_back(l.to_hov);
   }
+  mc_.choice_cursor.assign(mc_.choice.size(), ProfileCursor{});
+  mc_.choice_now.assign(mc_.choice.size(), kNan);
+  mc_.mix_cursor.assign(mc_.mix.size(), ProfileCursor{});
+  mc_.off_cursor.assign(off_ramps_.size(), ProfileCursor{});
+  mc_.exit_cursor.assign(exit_split_.size(), ProfileCursor{});
+  mc_.plain.assign(N + 1, 0);
+  for (const Node& nd : special_) {
+    const std::size_t i = static_cast<std::size_t>(nd.index);
+    bool choices = false;
+    for (int q = mc_.slot_begin[i] * static_cast<int>(C); q < mc_.slot_begin[i + 1] * static_cast<int>(C); ++q)
+      choices = choices || mc_.choice_of[static_cast<std::size_t>(q)] >= 0;
+    mc_.plain[i] = i > 0 && i < N && nd.on_end == nd.on_begin && nd.off_end == nd.off_begin && !choices;
+  }
   mc_.w_send.assign(max_slots * C, 0.0);
   mc_.w_beta.assign(max_slots * C * max_outputs, 0.0);
   mc_.w_total.assign(max_slots, 0.0);
@@ -142,10 +155,11 @@ void Ctm::step_multi_class(double t_s, span<const double> rate_vph) {
   // Each source's demand mix now (equal shares where its profiles give nothing).
   for (std::size_t src = 0; src <= R; ++src) {
     double sum = 0;
-    for (std::size_t c = 0; c < C; ++c) sum += mc_.mix[src * C + c].at(t_s);
     for (std::size_t c = 0; c < C; ++c)
-      mc_.share[src * C + c] = sum > 0 ? mc_.mix[src * C + c].at(t_s) / sum : 1.0 / C;
+      sum += (mc_.share[src * C + c] = mc_.mix_cursor[src * C + c].at(mc_.mix[src * C + c], t_s));
+    for (std::size_t c = 0; c < C; ++c) mc_.share[src * C + c] = sum > 0 ? mc_.share[src * C + c] / sum : 1.0 / C;
   }
+  for (std::size_t q = 0; q < mc_.choice.size(); ++q) mc_.choice_now[q] = mc_.choice_cursor[q].at(mc_.choice[q], t_s);
   const double up_arrival = mainline_demand_.at(t_s) * demand_factor_[0] * h;
   totals_.demand_veh += up_arrival;
   upstream_queue_ += up_arrival;
@@ -165,10 +179,13 @@ void Ctm::step_multi_class(double t_s, span<const double> rate_vph) {
     on_flow_vph_[j] = 0;
   }
   for (std::size_t j = 0; j < off_split_.size(); ++j) {
-    off_split_[j] = off_ramps_[j].split.at(t_s);
+    off_split_[j] = mc_.off_cursor[j].at(off_ramps_[j].split, t_s);
     off_flow_vph_[j] = 0;
   }
-  for (const Node& nd : special_) multi_class_node(nd, t_s);
+  for (const Node& nd : special_) {
+    if (mc_.plain[static_cast<std::size_t>(nd.index)]) plain_node(static_cast<std::size_t>(nd.index));
+    else multi_class_node(nd, t_s);
+  }
   // Bounded ramp queues spill back the excess, every type in its share.
   for (std::size_t j = 0; j < R; ++j) {
     double q = 0;
@@ -212,60 +229,81 @@ void Ctm::step_multi_class(double t_s, span<const double> rate_vph) {
 void Ctm::multi_class_node(const Node& nd, double t_s) {
   const std::size_t i = static_cast<std::size_t>(nd.index), N = n_.size();
   const std::size_t C = static_cast<std::size_t>(mc_.types);
-  const std::size_t ramps = static_cast<std::size_t>(nd.on_end - nd.on_begin);
-  const std::size_t K = 2 + ramps, m = 2 + static_cast<std::size_t>(nd.off_end - nd.off_begin);
-  const double h = dt_s_ / 3600.0;
   const int hov_up = i > 0 ? mc_.hov_at[i - 1] : -1, hov_down = i < N ? mc_.hov_at[i] : -1;
+  // Inputs present: the general-purpose cell (or the source), its on-ramps, the HOV cell; the
+  // order in which their unknown ratios are solved. Outputs: the general-purpose cell (or the
+  // exit), the HOV cell when there is one, the off-ramps from `off0`.
+  const std::size_t ramps = static_cast<std::size_t>(nd.on_end - nd.on_begin);
+  const std::size_t K = 1 + ramps + (hov_up >= 0 ? 1 : 0);
+  const std::size_t off0 = hov_down >= 0 ? 2 : 1;
+  const std::size_t m = off0 + static_cast<std::size_t>(nd.off_end - nd.off_begin);
+  const std::size_t hov_slot = 1 + ramps;  // when hov_up >= 0
+  const double h = dt_s_ / 3600.0;
+  // Local pointers: the stores below cannot then alias the arrays they read.
+  double* const wsend = mc_.w_send.data();
+  double* const wratio = mc_.w_ratio.data();
+  double* const wtotal = mc_.w_total.data();
+  double* const dn = mc_.dn.data();
+  double* const in = in_.data();
+  double* const out = out_.data();
+  double* const off_split = off_split_.data();
+  double* const off_flow = off_flow_vph_.data();
+  double* const on_flow = on_flow_vph_.data();
+  double* const queue_c = mc_.queue.data();
+  double* const upstream_c = mc_.upstream.data();
+  const double* const send = send_.data();
+  const double* const on_send = on_send_.data();
+  const double* const recv = recv_.data();
+  const double* const off_cap = off_cap_.data();
+  const double* const choice_now = mc_.choice_now.data();
   const std::size_t up_cell = i > 0 ? i - 1 : 0;
-  double* beta = mc_.w_beta.data();  // [slot][type][output]
+  double* beta = mc_.w_beta.data();  // [input][type][output]
   auto row = [&](std::size_t k, std::size_t c) { return beta + (k * C + c) * m; };
-  // Supplies for the solver (the exit: the last cell's capacity) and for the flows.
   double* supply = mc_.w_supply.data();
-  supply[0] = i < N ? recv_[i] : cap_[N - 1];
-  supply[1] = hov_down >= 0 ? recv_[N + hov_down] : 0.0;
-  for (std::size_t o = 2; o < m; ++o) {
-    const double c = off_cap_[nd.off_begin + o - 2];
+  supply[0] = i < N ? recv[i] : cap_[N - 1];  // the exit: the last cell's capacity (solver)
+  if (hov_down >= 0) supply[1] = recv[N + hov_down];
+  for (std::size_t o = off0; o < m; ++o) {
+    const double c = off_cap[nd.off_begin + o - off0];
     supply[o] = std::isfinite(c) ? c : cap_[up_cell];
   }
-  // Sending per input slot and type: the slot's sending shared in what its cell or queue holds.
-  struct Source {
+  // Per input: its sending shared in what its cell or queue holds, and its ratios (NaN where
+  // unknown): the off-ramps' (an on-ramp's exits), the lane choice, and `rest`, the output that
+  // takes what is left (without a lane choice, vehicles keep to their lane group).
+  double known_sum = 0;
+  for (std::size_t k = 0; k < K; ++k) {
     double sending = 0, held = 0;
     const double* of_type = nullptr;
-  };
-  auto source = [&](std::size_t k) {
-    if (k == 0 && i == 0) return Source{upstream_queue_, upstream_queue_, mc_.upstream.data()};
-    if (k == 0) return Source{send_[i - 1], n_[i - 1], mc_.n.data() + (i - 1) * C};
-    if (k == 1 && hov_up < 0) return Source{};
-    if (k == 1) {
+    int slot = 0;  // the lane-choice slot
+    int ramp = -1;
+    if (k == 0) {
+      if (i == 0) sending = held = upstream_queue_, of_type = mc_.upstream.data();
+      else sending = send[i - 1], held = n_[i - 1], of_type = mc_.n.data() + (i - 1) * C;
+    } else if (k == hov_slot && hov_up >= 0) {
       const std::size_t cell = N + static_cast<std::size_t>(hov_up);
-      return Source{send_[cell], mc_.hov_total[hov_up], mc_.n.data() + cell * C};
+      sending = send[cell], held = mc_.hov_total[hov_up], of_type = mc_.n.data() + cell * C;
+      slot = 1;
+    } else {
+      ramp = nd.on_begin + static_cast<int>(k) - 1;
+      sending = on_send[ramp], held = queue_[ramp], of_type = mc_.queue.data() + ramp * C;
+      slot = 2 + static_cast<int>(k) - 1;
     }
-    const std::size_t j = static_cast<std::size_t>(nd.on_begin) + k - 2;
-    return Source{on_send_[j], queue_[j], mc_.queue.data() + j * C};
-  };
-  for (std::size_t k = 0; k < K; ++k) {
-    const Source src = source(k);
-    mc_.w_total[k] = src.sending;
+    wtotal[k] = sending;
+    const int* choice = mc_.choice_of.data() + static_cast<std::size_t>(mc_.slot_begin[i] + slot) * C;
     for (std::size_t c = 0; c < C; ++c) {
-      mc_.w_send[k * C + c] = src.sending > 0 && src.held > 0 ? src.sending * src.of_type[c] / src.held : 0.0;
-      // Ratios: off-ramps (the cell's own; an on-ramp's exits), the HOV cell, the rest to the
-      // general-purpose cell; NaN where unknown.
+      wsend[k * C + c] = sending > 0 && held > 0 ? sending * of_type[c] / held : 0.0;
       double* b = row(k, c);
-      std::fill(b, b + m, 0.0);
-      if (k < 2) {
-        for (std::size_t o = 2; o < m; ++o) b[o] = off_split_[nd.off_begin + o - 2];
+      for (std::size_t o = 0; o < off0; ++o) b[o] = 0;
+      if (ramp < 0) {
+        for (std::size_t o = off0; o < m; ++o) b[o] = off_split[nd.off_begin + o - off0];
       } else {
-        const int j = nd.on_begin + static_cast<int>(k) - 2;
-        for (int e = exit_begin_[j]; e < exit_begin_[j + 1]; ++e)
-          b[2 + exit_off_[e] - nd.off_begin] = exit_split_[e].at(t_s);
+        for (std::size_t o = off0; o < m; ++o) b[o] = 0;
+        for (int e = exit_begin_[ramp]; e < exit_begin_[ramp + 1]; ++e)
+          b[off0 + exit_off_[e] - nd.off_begin] = mc_.exit_cursor[e].at(exit_split_[e], t_s);
       }
-      // The lane choice (NaN: unknown, with the general-purpose cell unknown too); without
-      // one, vehicles keep to their lane group: `rest` is the output that takes what is left.
       std::size_t rest = 0;
       if (hov_down >= 0) {
-        const int q = mc_.choice_of[static_cast<std::size_t>(mc_.slot_begin[i] + static_cast<int>(k)) * C + c];
-        if (q >= 0) b[1] = mc_.choice[static_cast<std::size_t>(q)].at(t_s);
-        else if (k == 1) rest = 1;
+        if (choice[c] >= 0) b[1] = choice_now[static_cast<std::size_t>(choice[c])];
+        else if (slot == 1) rest = 1;
       }
       bool unknown = false;
       double known = 0;
@@ -278,77 +316,113 @@ void Ctm::multi_class_node(const Node& nd, double t_s) {
         for (std::size_t o = 0; o < m; ++o)
           if (o != rest && !std::isnan(b[o])) b[o] /= known;
       b[rest] = unknown ? kNan : std::max(0.0, 1.0 - std::min(known, 1.0));
+      known_sum += unknown ? 1 : 0;
     }
   }
   // Known demand per output, then the unknown ratios: general purpose, on-ramps, HOV.
-  double* known = mc_.w_known.data();
-  std::fill(known, known + m, 0.0);
-  for (std::size_t k = 0; k < K; ++k)
-    for (std::size_t c = 0; c < C; ++c)
+  if (known_sum > 0) {
+    double* known = mc_.w_known.data();
+    std::fill(known, known + m, 0.0);
+    for (std::size_t q = 0; q < K * C; ++q) {
+      const double* b = beta + q * m;
       for (std::size_t o = 0; o < m; ++o)
-        if (!std::isnan(row(k, c)[o])) known[o] += mc_.w_send[k * C + c] * row(k, c)[o];
-  for (std::size_t n = 0; n < K; ++n) {
-    const std::size_t k = n == 0 ? 0 : (n == K - 1 ? 1 : n + 1);
-    for (std::size_t c = 0; c < C; ++c) {
-      double* b = row(k, c);
+        if (!std::isnan(b[o])) known[o] += wsend[q] * b[o];
+    }
+    for (std::size_t q = 0; q < K * C; ++q) {
+      double* b = beta + q * m;
       bool unknown = false;
       for (std::size_t o = 0; o < m; ++o) unknown = unknown || std::isnan(b[o]);
       if (unknown)
-        solve_unknown_splits(mc_.w_send[k * C + c], span<const double>(supply, m),
-                             span<double>(known, m), span<double>(b, m));
+        solve_unknown_splits(wsend[q], span<const double>(supply, m), span<double>(known, m),
+                             span<double>(b, m));
     }
   }
-  // Overload of every output and the flows.
+  // Overload of every output (the exit has unlimited supply) and the flows.
   for (std::size_t o = 0; o < m; ++o) {
     double d = 0;
-    for (std::size_t k = 0; k < K; ++k)
-      for (std::size_t c = 0; c < C; ++c) d += mc_.w_send[k * C + c] * row(k, c)[o];
-    const double flow_supply = o == 0 ? (i < N ? recv_[i] : kInf)
-                               : o == 1 ? supply[1] : off_cap_[nd.off_begin + o - 2];
-    mc_.w_ratio[o] = d > flow_supply ? d / flow_supply : 1.0;
+    for (std::size_t q = 0; q < K * C; ++q) d += wsend[q] * beta[q * m + o];
+    const double flow_supply = o == 0 ? (i < N ? recv[i] : kInf) : o < off0 ? supply[1] : off_cap[nd.off_begin + o - off0];
+    wratio[o] = d > flow_supply ? d / flow_supply : 1.0;
   }
-  double gp_share[64] = {};
+  double gp_out = 0;
   for (std::size_t k = 0; k < K; ++k) {
-    if (!(mc_.w_total[k] > 0)) continue;
+    if (!(wtotal[k] > 0)) continue;
     double r = 1.0;
     for (std::size_t o = 0; o < m; ++o) {
       double b = 0;
       for (std::size_t c = 0; c < C; ++c) b += row(k, c)[o];
-      if (b > 0) r = std::max(r, mc_.w_ratio[o]);
+      if (b > 0) r = std::max(r, wratio[o]);
     }
     for (std::size_t c = 0; c < C; ++c) {
-      const double f = mc_.w_send[k * C + c] / r;
+      const double f = wsend[k * C + c] / r;
       if (!(f > 0)) continue;
       const double* b = row(k, c);
-      for (std::size_t o = 0; o < m; ++o) {
+      const double g0 = f * b[0];
+      if (i < N) dn[i * C + c] += g0, in[i] += g0;
+      else totals_.exited_end_veh += g0;
+      if (hov_down >= 0 && b[1] > 0) {
+        const std::size_t cell = N + static_cast<std::size_t>(hov_down);
+        dn[cell * C + c] += f * b[1];
+        in[cell] += f * b[1];
+      }
+      for (std::size_t o = off0; o < m; ++o) {
         const double g = f * b[o];
-        if (o == 0) {
-          if (i < N) mc_.dn[i * C + c] += g, in_[i] += g;
-          else totals_.exited_end_veh += g;
-        } else if (o == 1) {
-          if (g > 0) mc_.dn[(N + hov_down) * C + c] += g, in_[N + hov_down] += g;
-        } else {
-          off_flow_vph_[nd.off_begin + o - 2] += g / h;
-          totals_.exited_offramp_veh += g;
-          if (k == 0 && o - 2 < 64) gp_share[o - 2] += g;
-        }
+        off_flow[nd.off_begin + o - off0] += g / h;
+        totals_.exited_offramp_veh += g;
       }
       if (k == 0) {
-        if (i == 0) mc_.upstream[c] -= f;
-        else mc_.dn[(i - 1) * C + c] -= f, out_[i - 1] += f;
-      } else if (k == 1) {
-        mc_.dn[(N + hov_up) * C + c] -= f;
-        out_[N + hov_up] += f;
+        if (i == 0) upstream_c[c] -= f;
+        else dn[(i - 1) * C + c] -= f, out[i - 1] += f;
+        gp_out += f;
+      } else if (k == hov_slot && hov_up >= 0) {
+        const std::size_t cell = N + static_cast<std::size_t>(hov_up);
+        dn[cell * C + c] -= f;
+        out[cell] += f;
       } else {
-        const std::size_t j = static_cast<std::size_t>(nd.on_begin) + k - 2;
-        mc_.queue[j * C + c] -= f;
-        on_flow_vph_[j] += f / h;
+        const std::size_t j = static_cast<std::size_t>(nd.on_begin) + k - 1;
+        queue_c[j * C + c] -= f;
+        on_flow[j] += f / h;
       }
     }
   }
-  // The off-ramp ratios applied to the general-purpose cell's outflow (for the observers).
-  if (i > 0 && out_[i - 1] > 0)
-    for (std::size_t o = 2; o < m; ++o) off_split_[nd.off_begin + o - 2] = gp_share[o - 2] / out_[i - 1];
+  // The off-ramp ratios applied to the general-purpose cell's flow (for the observers).
+  if (gp_out > 0)
+    for (std::size_t o = off0; o < m; ++o) {
+      double g = 0;
+      for (std::size_t c = 0; c < C; ++c) g += wsend[c] * row(0, c)[o];
+      off_split[nd.off_begin + o - off0] = g / (wtotal[0] > 0 ? wtotal[0] : 1.0);
+    }
+}
+
+// A node inside the lane groups (no ramp, no lane choice): each lane group passes
+// min(S, R) on, every type in its share; an HOV lane that ends joins the general-purpose cell
+// (both inputs then share its supply in proportion to their sendings).
+void Ctm::plain_node(std::size_t i) {
+  const std::size_t N = n_.size(), C = static_cast<std::size_t>(mc_.types);
+  const int hov_up = mc_.hov_at[i - 1], hov_down = mc_.hov_at[i];
+  auto move = [&](std::size_t from, std::size_t to, double f, double held) {
+    if (!(f > 0) || !(held > 0)) return;
+    out_[from] += f;
+    in_[to] += f;
+    for (std::size_t c = 0; c < C; ++c) {
+      const double g = f * mc_.n[from * C + c] / held;
+      mc_.dn[from * C + c] -= g;
+      mc_.dn[to * C + c] += g;
+    }
+  };
+  const double s_gp = send_[i - 1];
+  if (hov_up >= 0 && hov_down < 0) {  // the HOV lane ends: both into cell i
+    const std::size_t h = N + static_cast<std::size_t>(hov_up);
+    const double d = s_gp + send_[h], r = d > recv_[i] ? d / recv_[i] : 1.0;
+    move(i - 1, i, s_gp / r, n_[i - 1]);
+    move(h, i, send_[h] / r, mc_.hov_total[static_cast<std::size_t>(hov_up)]);
+    return;
+  }
+  move(i - 1, i, std::min(s_gp, recv_[i]), n_[i - 1]);
+  if (hov_up >= 0) {
+    const std::size_t h = N + static_cast<std::size_t>(hov_up), g = N + static_cast<std::size_t>(hov_down);
+    move(h, g, std::min(send_[h], recv_[g]), mc_.hov_total[static_cast<std::size_t>(hov_up)]);
+  }
 }
 
 }  // namespace lwrl

@@ -5,6 +5,7 @@
 // Part of Ctm; empty when the scenario has one type and no HOV cells.
 #include <vector>
 
+#include "envs/ctm/profile_cursor.hpp"
 #include "envs/scenario/scenario.hpp"
 
 namespace lwrl {
@@ -27,6 +28,11 @@ struct MultiClassState {
   std::vector<int> slot_begin;  // per node, its first slot
   std::vector<int> choice_of;   // per slot and type
   std::vector<Profile> choice;
+  // Cursors on the profiles read every step: lane choices, mixes, off-ramp and exit splits.
+  std::vector<ProfileCursor> choice_cursor, mix_cursor, off_cursor, exit_cursor;
+  std::vector<double> choice_now;  // this step's value of every lane choice
+  // Per node: no ramp, no lane choice, not a boundary (each lane group passes min(S, R) on).
+  std::vector<char> plain;
   // Node work arrays: per input slot and type the sending and the ratio row, per output the
   // supply, known demand and overload, per input the cell or queue it leaves.
   std::vector<double> w_send, w_beta, w_supply, w_known, w_ratio, w_total;

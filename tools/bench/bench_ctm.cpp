@@ -1,14 +1,20 @@
-// CTM speed on the built-in i210e (brief targets: >= 1e8 cell updates/s on one core; a 4.5 h
-// episode under NoRM, warm-up included, in < 10 ms).
+// CTM speed on the built-in i210e (targets: >= 1e8 cell updates/s on one core; a 4.5 h
+// episode under NoRM, warm-up included, in < 10 ms), and, where $LWRL_BEATS_DIR holds the
+// BeATS corpus, the I-680 N CTM with its HOV lanes as a lane group and merged (what the
+// multi-class step costs).
 #include <benchmark/benchmark.h>
 
+#include <cstdlib>
+#include <fstream>
 #include <limits>
+#include <string>
 #include <vector>
 
 #include "agents/controllers/controllers.hpp"
 #include "core/episode.hpp"
 #include "envs/ctm/ctm.hpp"
 #include "envs/freeway/freeway.hpp"
+#include "envs/scenario/beats_import.hpp"
 #include "envs/scenario/builtin.hpp"
 
 using namespace lwrl;
@@ -40,5 +46,31 @@ static void BM_I210eEpisodeNoRM(benchmark::State& state) {
   state.SetLabel("4.5 h simulated");
 }
 BENCHMARK(BM_I210eEpisodeNoRM)->Unit(benchmark::kMillisecond);
+
+// Ctm::step on I-680 N at 15:00 (216 cells, 2 vehicle types; range(0): 1 HOV lane group, 0
+// merged), counting the mainline cells as cell updates.
+static void BM_I680nCellUpdates(benchmark::State& state) {
+  const char* dir = std::getenv("LWRL_BEATS_DIR");
+  const std::string xml = std::string(dir ? dir : "") +
+      "/corpus/ggomes__L0-planning__config__680N_+HOV+Aux_2013__680N_hov_aux_sr.xml";
+  if (!dir || !std::ifstream(xml)) {
+    state.SkipWithError("LWRL_BEATS_DIR with the BeATS corpus is not set");
+    return;
+  }
+  BeatsImportOptions o;
+  o.hov = state.range(0) ? BeatsHov::lane_group : BeatsHov::merged;
+  std::vector<std::string> warnings;
+  Ctm ctm(import_beats(xml, o, &warnings));
+  double t = 0;
+  for (; t < 15 * 3600; t += ctm.dt()) ctm.step(t, {});
+  for (auto _ : state) {
+    ctm.step(t, {});
+    benchmark::DoNotOptimize(ctm.vehicles().data());
+  }
+  state.counters["cell_updates_per_s"] = benchmark::Counter(
+      static_cast<double>(state.iterations() * ctm.num_cells()), benchmark::Counter::kIsRate);
+  state.SetLabel(state.range(0) ? "HOV lane group" : "HOV merged");
+}
+BENCHMARK(BM_I680nCellUpdates)->Arg(1)->Arg(0);
 
 BENCHMARK_MAIN();

@@ -269,7 +269,7 @@ void Ctm::multi_class_node(const Node& nd, double t_s) {
   // Per input: its sending shared in what its cell or queue holds, and its ratios (NaN where
   // unknown): the off-ramps' (an on-ramp's exits), the lane choice, and `rest`, the output that
   // takes what is left (without a lane choice, vehicles keep to their lane group).
-  double known_sum = 0;
+  bool any_unknown = false;
   for (std::size_t k = 0; k < K; ++k) {
     double sending = 0, held = 0;
     const double* of_type = nullptr;
@@ -316,11 +316,11 @@ void Ctm::multi_class_node(const Node& nd, double t_s) {
         for (std::size_t o = 0; o < m; ++o)
           if (o != rest && !std::isnan(b[o])) b[o] /= known;
       b[rest] = unknown ? kNan : std::max(0.0, 1.0 - std::min(known, 1.0));
-      known_sum += unknown ? 1 : 0;
+      any_unknown = any_unknown || unknown;
     }
   }
   // Known demand per output, then the unknown ratios: general purpose, on-ramps, HOV.
-  if (known_sum > 0) {
+  if (any_unknown) {
     double* known = mc_.w_known.data();
     std::fill(known, known + m, 0.0);
     for (std::size_t q = 0; q < K * C; ++q) {

@@ -34,6 +34,8 @@ FreewayConfig FreewayConfig::read(const Config& env, const FreewayConfig& defaul
   c.mainline_start = env.get<std::string>("mainline_start", c.mainline_start);
   c.mainline_end = env.get<std::string>("mainline_end", c.mainline_end);
   c.hov_lanes = env.choice("hov_lanes", c.hov_lanes, {"lane_group", "merged"});
+  c.regrid = env.choice("regrid", c.regrid, {"uniform", "per_link"});
+  c.cell_length_m = env.get<double>("cell_length_m", c.cell_length_m, positive());
   c.start_s = env.get<double>("start_s", c.start_s, between(0, 7 * 86400.0));
   if (auto w = env.maybe<double>("warmup_s", non_negative())) c.warmup_s = *w;
   c.duration_s = env.get<double>("duration_s", c.duration_s, positive());
@@ -52,6 +54,8 @@ BeatsImportOptions FreewayConfig::beats_options() const {
   o.mainline_start = mainline_start;
   o.mainline_end = mainline_end;
   o.hov = hov_lanes == "merged" ? BeatsHov::merged : BeatsHov::lane_group;
+  o.regrid = regrid == "per_link" ? BeatsRegrid::per_link : BeatsRegrid::uniform;
+  o.cell_length_m = cell_length_m;
   return o;
 }
 

@@ -30,6 +30,8 @@ struct FreewayConfig {
   // longest path of Freeway links; envs/scenario/beats_topology.hpp).
   std::string mainline_start, mainline_end;
   std::string hov_lanes = "lane_group";  // HOV links beside the mainline: lane_group | merged
+  std::string regrid = "uniform";        // BeATS links into cells: uniform | per_link
+  double cell_length_m = 200;            // the cells' target length
   BeatsImportOptions beats_options() const;
   double start_s = 12.0 * 3600;       // control period start (time of day)
   // Unmetered warm-up before start_s. NaN (default): from the scenario's day_start_s (and its

@@ -1,8 +1,10 @@
 # I-680 North (Contra Costa, 2013, general-purpose + HOV + auxiliary lanes): the most congested
 # freeway corridor of the public BeATS corpus under NoRM, imported when the file loads (needs
-# $LWRL_BEATS_DIR with its corpus/ folder). 216 cells, 25 metered on-ramps, 23 off-ramps; the
-# HOV lanes are merged into the mainline cells. A decision every 32 s over 4 h from 12:00, the
-# day simulated unmetered from 00:00 where the file's demand starts (as BeATS does).
+# $LWRL_BEATS_DIR with its corpus/ folder). 220 cells (each link cut into cells of its own
+# lanes), 25 metered on-ramps, 23 off-ramps; the HOV lanes are cells of their own beside the
+# mainline, with SOVs barred from them from 14:55 as the file says (env.hov_lanes: merged puts
+# them in the mainline cells). A decision every 32 s over 4 h from 12:00, the day simulated
+# unmetered from 00:00 where the file's demand starts (as BeATS does).
 # Any other imported corridor: --set env.scenario=beats:corpus/FILE.xml (or a path to a .xml).
 # Conv1D encoder + per-ramp heads trained with Mutual Weight Regularization.
 name: i680n_mwr
@@ -10,6 +12,7 @@ seed: 0
 env:
   type: freeway
   scenario: beats:corpus/ggomes__L0-planning__config__680N_+HOV+Aux_2013__680N_hov_aux_sr.xml
+  regrid: per_link            # each link in cells of its own lanes (the day BeATS runs, docs/ctm.md)
   reward: outflow_minus_vht   # vehicles out minus vehicle-hours spent, per 32 s
   demand_noise: 0.0           # train on the deterministic day ...
 policy:

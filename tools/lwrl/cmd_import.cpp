@@ -25,7 +25,11 @@ int import_cmd(ImportArgs a) {
   for (const std::string& r : repairs) std::cerr << "warning: " << r << "\n";
   write_scenario_yaml(s, a.out);
   std::cout << "wrote " << a.out << ": " << s.cells.size() << " cells, " << s.length_m() / 1000
-            << " km, " << s.on_ramps.size() << " on-ramps, " << s.off_ramps.size()
+            << " km, ";
+  if (!s.hov_cells.empty())
+    std::cout << s.hov_cells.size() << " HOV cells beside them, " << s.vehicle_types.size()
+              << " vehicle types, ";
+  std::cout << s.on_ramps.size() << " on-ramps, " << s.off_ramps.size()
             << " off-ramps; " << repairs.size() << " repair(s), each a warning above\n";
   return 0;
 }

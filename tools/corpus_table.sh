@@ -1,19 +1,21 @@
 #!/usr/bin/env bash
 # The NoRM / ALINEA table of BeATS corridor files: one deterministic day each, with the env of
 # experiments/i680n/beats_mwr.yaml (a decision every 32 s, 12:00-16:00 unless --set says
-# otherwise), as a Markdown table on stdout.
+# otherwise) on the importer's default grid (uniform; --set env.regrid=per_link for the other)
+# and HOV lanes (lane_group; --set env.hov_lanes=merged), as a Markdown table on stdout.
 #   tools/corpus_table.sh [--set KEY=VALUE ...] FILE.xml ...
 #   tools/corpus_table.sh "$LWRL_BEATS_DIR"/corpus/*.xml
 # Files lwrl refuses (not a freeway corridor, no metered ramp) get a row saying so.
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 lwrl=${LWRL_CLI:-$here/build/tools/lwrl/lwrl}
-sets=()
+sets=(--set env.regrid=uniform)
+import_opts=()
 files=()
 while [[ $# -gt 0 ]]; do
   case "$1" in
-    --set) sets+=(--set "$2"); shift 2 ;;
-    -h|--help) sed -n '2,7p' "$0"; exit 0 ;;
+    --set) sets+=(--set "$2"); import_opts+=($(sed -n 's/^env\.regrid=\(.*\)/--regrid \1/p; s/^env\.hov_lanes=\(.*\)/--hov \1/p' <<<"$2")); shift 2 ;;
+    -h|--help) sed -n '2,8p' "$0"; exit 0 ;;
     *) files+=("$1"); shift ;;
   esac
 done
@@ -31,7 +33,7 @@ echo "| corridor file | cells | on / off ramps | NoRM VHT | NoRM queue veh.h | N
 echo "|---|---|---|---|---|---|---|---|---|"
 for f in "${files[@]}"; do
   name=$(basename "$f")
-  if ! summary=$("$lwrl" import "$f" -o "$tmp/s.yaml" 2>"$tmp/err"); then
+  if ! summary=$("$lwrl" import "$f" -o "$tmp/s.yaml" "${import_opts[@]}" 2>"$tmp/err"); then
     echo "| \`$name\` | refused: $(grep -v '^warning' "$tmp/err" | head -1 | sed 's/.*: not a/not a/' | cut -c1-90) | | | | | | | |"
     continue
   fi

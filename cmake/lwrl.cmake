@@ -5,13 +5,56 @@ function(lwrl_warnings target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wno-unused-parameter)
 endfunction()
 
+# Unity builds (CMake UNITY_BUILD): a target's sources compiled as a few larger translation
+# units, at most LWRL_UNITY_MAX sources each, in batches of even size. Worth it for torch code:
+# even with the precompiled header every torch translation unit spends ~11 s (gcc 12) on the
+# template instantiations <torch/torch.h> leaves pending, and on emitting the same inline torch
+# code again. -DLWRL_UNITY_BUILD=OFF compiles every source on its own (a quicker rebuild of one
+# edited file).
+option(LWRL_UNITY_BUILD "Compile the torch targets and the test programs as unity builds" ON)
+set(LWRL_UNITY_MAX 8 CACHE STRING "Most sources in one unity translation unit")
+function(lwrl_unity target)
+  if(NOT LWRL_UNITY_BUILD)
+    return()
+  endif()
+  get_target_property(srcs ${target} SOURCES)
+  list(FILTER srcs INCLUDE REGEX "\\.cpp$")
+  list(LENGTH srcs n)
+  if(n LESS 2)
+    return()
+  endif()
+  math(EXPR batches "(${n} + ${LWRL_UNITY_MAX} - 1) / ${LWRL_UNITY_MAX}")
+  math(EXPR size "(${n} + ${batches} - 1) / ${batches}")
+  set_target_properties(${target} PROPERTIES UNITY_BUILD ON UNITY_BUILD_MODE BATCH
+                                             UNITY_BUILD_BATCH_SIZE ${size})
+  # A source included by the unity file counts as a header for gcc, which then warns when a
+  # gtest class (global) derives from a fixture in the file's anonymous namespace.
+  target_compile_options(${target} PRIVATE -Wno-subobject-linkage)
+endfunction()
+
 # One precompiled torch header, built once (target lwrl_torch_pch) and reused by every
 # target that includes torch: compiling <torch/torch.h> from scratch takes ~20 s per file.
+# Torch targets are unity builds (lwrl_unity).
 function(lwrl_use_torch target)
   target_link_libraries(${target} PUBLIC ${TORCH_LIBRARIES})
   target_include_directories(${target} SYSTEM PUBLIC ${TORCH_INCLUDE_DIRS})
   if(TARGET lwrl_torch_pch)
-    target_precompile_headers(${target} REUSE_FROM lwrl_torch_pch)
+    get_target_property(reused ${target} PRECOMPILE_HEADERS_REUSE_FROM)
+    if(reused)  # a test program that had the torch-free tests' header (lwrl_test_reuse_pch)
+      set_property(TARGET ${target} PROPERTY PRECOMPILE_HEADERS_REUSE_FROM lwrl_torch_pch)
+      add_dependencies(${target} lwrl_torch_pch)
+    else()
+      target_precompile_headers(${target} REUSE_FROM lwrl_torch_pch)
+    endif()
+  endif()
+  lwrl_unity(${target})
+endfunction()
+
+# The torch-free test programs reuse the precompiled gtest header (lwrl_test_pch,
+# tests/CMakeLists.txt); lwrl_use_torch replaces it with the torch one.
+function(lwrl_test_reuse_pch target)
+  if(TARGET lwrl_test_pch)
+    target_precompile_headers(${target} REUSE_FROM lwrl_test_pch)
   endif()
 endfunction()
 
@@ -24,11 +67,40 @@ function(lwrl_test name)
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE ${T_LIBS} lwrl_gtest_main GTest::gtest)
   lwrl_warnings(${name})
+  lwrl_test_reuse_pch(${name})
   target_compile_definitions(${name} PRIVATE
     LWRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   add_test(NAME ${name} COMMAND ${name})
   set_tests_properties(${name} PROPERTIES ENVIRONMENT "LWRL_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
                        SKIP_RETURN_CODE ${LWRL_SKIP_CODE})
+endfunction()
+
+# Several gtest files in one program, for the torch tests (one link against libtorch and one
+# unity build per folder instead of one per file):
+#   lwrl_test_suite(PROGRAM TESTS test_a.cpp test_b.cpp ... [SOURCES helpers.cpp] LIBS ... [TORCH])
+# ctest keeps one entry per test file, named after the file (test_a, test_b), which runs
+# `PROGRAM --lwrl_test_file=test_a.cpp`: only the tests defined in that file
+# (tests/support/gtest_file_filter.hpp). Properties are set on those names as for lwrl_test.
+function(lwrl_test_suite program)
+  cmake_parse_arguments(T "TORCH" "" "TESTS;SOURCES;LIBS" ${ARGN})
+  add_executable(${program} ${T_TESTS} ${T_SOURCES})
+  target_link_libraries(${program} PRIVATE ${T_LIBS} lwrl_gtest_main GTest::gtest)
+  lwrl_warnings(${program})
+  target_compile_definitions(${program} PRIVATE
+    LWRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  if(T_TORCH)
+    lwrl_use_torch(${program})
+  else()
+    lwrl_test_reuse_pch(${program})
+    lwrl_unity(${program})
+  endif()
+  foreach(f ${T_TESTS})
+    get_filename_component(name ${f} NAME_WE)
+    get_filename_component(file ${f} NAME)
+    add_test(NAME ${name} COMMAND ${program} --lwrl_test_file=${file})
+    set_tests_properties(${name} PROPERTIES ENVIRONMENT "LWRL_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
+                         SKIP_RETURN_CODE ${LWRL_SKIP_CODE})
+  endforeach()
 endfunction()
 
 # Registers the env types of library `target` (docs/adding_an_environment.md):

@@ -1,8 +1,5 @@
-foreach(t conjugate_gradient npo ppo vpg algo_config mean_bound)
-  lwrl_test(test_${t} SOURCES test_${t}.cpp LIBS lwrl_algos)
-  lwrl_use_torch(test_${t})
-endforeach()
-lwrl_test(test_bandit SOURCES test_bandit.cpp LIBS lwrl_experiments)
-lwrl_use_torch(test_bandit)
-lwrl_test(test_update_data SOURCES test_update_data.cpp LIBS lwrl_algos lwrl_pendulum)
-lwrl_use_torch(test_update_data)
+# One program for the folder (lwrl_test_suite), a ctest entry per test file. test_bandit needs
+# lwrl_experiments, test_update_data the pendulum env.
+lwrl_test_suite(test_algos TORCH LIBS lwrl_algos lwrl_experiments lwrl_pendulum
+  TESTS test_conjugate_gradient.cpp test_npo.cpp test_ppo.cpp test_vpg.cpp test_algo_config.cpp
+        test_mean_bound.cpp test_bandit.cpp test_update_data.cpp)

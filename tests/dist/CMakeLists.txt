@@ -1,21 +1,34 @@
 # Distributed training. Each gtest program runs as one process, where every test runs on the
 # single-process communicator and on ThreadWorld's rank threads (tests/dist/ranks.hpp), and,
 # when lwrl was built with MPI, again under `mpiexec -n 2` on MPI_COMM_WORLD. A program whose
-# tests skipped exits with LWRL_SKIP_CODE (ctest: skipped).
-function(lwrl_dist_test name)
-  cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
-  add_executable(${name} ${T_SOURCES} mpi_gtest_main.cpp)
-  target_link_libraries(${name} PRIVATE ${T_LIBS} lwrl_dist GTest::gtest)
-  lwrl_warnings(${name})
-  target_compile_definitions(${name} PRIVATE LWRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  add_test(NAME ${name} COMMAND ${name})
-  set_tests_properties(${name} PROPERTIES ENVIRONMENT "LWRL_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
-                       SKIP_RETURN_CODE ${LWRL_SKIP_CODE})
-  if(LWRL_HAVE_MPI)
-    add_test(NAME ${name}_mpi2 COMMAND ${LWRL_MPIEXEC_2} $<TARGET_FILE:${name}>)
-    set_tests_properties(${name}_mpi2 PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE ${LWRL_SKIP_CODE}
-                         ENVIRONMENT "LWRL_SOURCE_DIR=${PROJECT_SOURCE_DIR};${LWRL_MPI_ENV}")
+# tests skipped exits with LWRL_SKIP_CODE (ctest: skipped). As lwrl_test_suite (cmake/lwrl.cmake),
+# a program may hold several test files: every file is a ctest entry named after it (and
+# <name>_mpi2) that runs the program with --lwrl_test_file=<file>.
+#   lwrl_dist_test(PROGRAM TESTS test_a.cpp ... LIBS ... [TORCH])
+function(lwrl_dist_test program)
+  cmake_parse_arguments(T "TORCH" "" "TESTS;LIBS" ${ARGN})
+  add_executable(${program} ${T_TESTS} mpi_gtest_main.cpp)
+  target_link_libraries(${program} PRIVATE ${T_LIBS} lwrl_dist GTest::gtest)
+  lwrl_warnings(${program})
+  target_compile_definitions(${program} PRIVATE LWRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  if(T_TORCH)
+    lwrl_use_torch(${program})
+  else()
+    lwrl_test_reuse_pch(${program})
   endif()
+  foreach(f ${T_TESTS})
+    get_filename_component(name ${f} NAME_WE)
+    get_filename_component(file ${f} NAME)
+    add_test(NAME ${name} COMMAND ${program} --lwrl_test_file=${file})
+    set_tests_properties(${name} PROPERTIES ENVIRONMENT "LWRL_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
+                         SKIP_RETURN_CODE ${LWRL_SKIP_CODE})
+    if(LWRL_HAVE_MPI)
+      add_test(NAME ${name}_mpi2
+               COMMAND ${LWRL_MPIEXEC_2} $<TARGET_FILE:${program}> --lwrl_test_file=${file})
+      set_tests_properties(${name}_mpi2 PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE ${LWRL_SKIP_CODE}
+                           ENVIRONMENT "LWRL_SOURCE_DIR=${PROJECT_SOURCE_DIR};${LWRL_MPI_ENV}")
+    endif()
+  endforeach()
 endfunction()
 
 if(LWRL_HAVE_MPI)
@@ -37,14 +50,10 @@ if(LWRL_HAVE_MPI)
   endif()
 endif()
 
-lwrl_dist_test(test_communicator SOURCES test_communicator.cpp LIBS lwrl_core)
-lwrl_dist_test(test_shard SOURCES test_shard.cpp LIBS lwrl_core_torch)
-lwrl_use_torch(test_shard)
-lwrl_dist_test(test_baseline_fit SOURCES test_baseline_fit.cpp LIBS lwrl_policies)
-lwrl_use_torch(test_baseline_fit)
-lwrl_dist_test(test_distributed_training SOURCES test_distributed_training.cpp
-               LIBS lwrl_experiments)
-lwrl_use_torch(test_distributed_training)
+lwrl_dist_test(test_communicator TESTS test_communicator.cpp LIBS lwrl_core)
+# The torch ones in one program (one link, one unity build).
+lwrl_dist_test(test_dist_torch TORCH LIBS lwrl_core_torch lwrl_policies lwrl_experiments
+               TESTS test_shard.cpp test_baseline_fit.cpp test_distributed_training.cpp)
 
 if(LWRL_HAVE_MPI)
   # A rank that throws ends the job; the lwrl command under mpiexec (train, resume, sweep).

@@ -11,20 +11,20 @@
 using namespace lwrl;
 
 namespace {
-constexpr int64_t kT = 40, kSlotsPerRank = 2, kObs = 3;
+constexpr int64_t kHorizon = 40, kSlots = 2, kObs = 3;
 
 EnvSpec spec() {
   EnvSpec s;
   s.name = "fit";
   s.observation = Box::unbounded({kObs});
   s.action = Box::uniform({1}, -1.f, 1.f);
-  s.horizon = static_cast<int>(kT);
+  s.horizon = static_cast<int>(kHorizon);
   return s;
 }
 
 void expect_same_fit(dist::Communicator& w, const BaselineConfig& cfg, double tolerance) {
-  const int64_t n_total = kSlotsPerRank * w.size();
-  const Shard shard = Shard::of_batch(w, kT, kSlotsPerRank, n_total, kSlotsPerRank * w.rank());
+  const int64_t n_total = kSlots * w.size();
+  const Shard shard = Shard::of_batch(w, kHorizon, kSlots, n_total, kSlots * w.rank());
   // A known target: returns are a smooth function of observation and time plus noise.
   torch::manual_seed(3);
   const torch::Tensor obs = torch::randn({shard.global_rows, kObs});

@@ -1,4 +1,4 @@
-foreach(t experiment_files experiment_inputs generalist section_readers training_runs update_order)
-  lwrl_test(test_${t} SOURCES test_${t}.cpp LIBS lwrl_experiments)
-  lwrl_use_torch(test_${t})
-endforeach()
+# One program for the folder (lwrl_test_suite), a ctest entry per test file.
+lwrl_test_suite(test_experiments TORCH LIBS lwrl_experiments
+  TESTS test_experiment_files.cpp test_experiment_inputs.cpp test_generalist.cpp
+        test_section_readers.cpp test_training_runs.cpp test_update_order.cpp)

@@ -101,7 +101,7 @@ TEST(FeatureNormalisation, APaddedCorridorReadsAsTheCorridorItself) {
 
 namespace {
 
-std::string fresh_dir(const std::string& name) {
+std::string empty_dir(const std::string& name) {
   const auto d = fs::temp_directory_path() / ("lwrl_" + name + "_" + std::to_string(::getpid()));
   fs::remove_all(d);
   fs::create_directories(d);
@@ -140,7 +140,7 @@ std::string train_tiny(const std::string& dir) {
 
 TEST(CorridorSetRun, MetersAPlainFreewayAsItMeteredTheCorridorSet) {
   torch::set_num_threads(1);
-  const std::string dir = fresh_dir("generalist_run");
+  const std::string dir = empty_dir("generalist_run");
   const std::string run = train_tiny(dir);
   ASSERT_TRUE(is_corridor_set_run(run));
   CorridorSetRun loaded = load_corridor_set_run(run);
@@ -173,7 +173,7 @@ TEST(CorridorSetRun, MetersAPlainFreewayAsItMeteredTheCorridorSet) {
 
 TEST(CorridorSetRun, InitStartsEveryMwrHeadFromTheSharedHead) {
   torch::set_num_threads(1);
-  const std::string dir = fresh_dir("generalist_init");
+  const std::string dir = empty_dir("generalist_init");
   const std::string run = train_tiny(dir);
   CorridorSetRun source = load_corridor_set_run(run);
   std::ofstream(dir + "/tune.yaml") << std::string(kExperiment) + "";

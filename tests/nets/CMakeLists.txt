@@ -1,4 +1,3 @@
-foreach(t mlp conv1d_encoder ramp_heads)
-  lwrl_test(test_${t} SOURCES test_${t}.cpp LIBS lwrl_nets)
-  lwrl_use_torch(test_${t})
-endforeach()
+# One program for the folder (lwrl_test_suite), a ctest entry per test file.
+lwrl_test_suite(test_nets TORCH LIBS lwrl_nets
+  TESTS test_mlp.cpp test_conv1d_encoder.cpp test_ramp_heads.cpp)

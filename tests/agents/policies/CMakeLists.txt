@@ -1,7 +1,6 @@
-foreach(t gaussian_policy baseline policy_export transfer)
-  lwrl_test(test_${t} SOURCES test_${t}.cpp LIBS lwrl_policies)
-  lwrl_use_torch(test_${t})
-endforeach()
+# One program for the folder (lwrl_test_suite), a ctest entry per test file.
+lwrl_test_suite(test_policies TORCH LIBS lwrl_policies
+  TESTS test_gaussian_policy.cpp test_baseline.cpp test_policy_export.cpp test_transfer.cpp)
 
 # The export test writes policy.pt and its expected actions for the Python check (a fixture).
 set(export_dir ${CMAKE_CURRENT_BINARY_DIR}/export_fixture)

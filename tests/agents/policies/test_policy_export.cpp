@@ -17,8 +17,8 @@ using namespace lwrl;
 namespace fs = std::filesystem;
 
 namespace {
-EnvSpec conv_spec() { return lwrl::testing::corridor_spec(); }
-EnvSpec mlp_spec() {
+EnvSpec export_conv_spec() { return lwrl::testing::corridor_spec(); }
+EnvSpec export_mlp_spec() {
   EnvSpec s;
   s.name = "toy";
   s.observation = Box::unbounded({5});
@@ -80,11 +80,11 @@ void expect_agree(const torch::Tensor& a, const torch::Tensor& b) {
 
 TEST(PolicyExport, MlpPolicyMatchesAfterReload) {
   torch::set_num_threads(1);
-  GaussianPolicy p = make_policy(PolicyConfig{}, mlp_spec(), 1);
+  GaussianPolicy p = make_policy(PolicyConfig{}, export_mlp_spec(), 1);
   const fs::path path = out_dir() / "mlp_policy.pt";
   export_policy(p, path.string());
   auto m = torch::jit::load(path.string());
-  const auto obs = random_obs(mlp_spec(), 64);
+  const auto obs = random_obs(export_mlp_spec(), 64);
   const auto expect = p->to_env_action(p->mean_action(obs));
   expect_agree(m.forward({obs}).toTensor(), expect);
   // Actions span the box (the random weights make them saturate somewhere) and stay inside it.
@@ -100,11 +100,11 @@ TEST(PolicyExport, TanhSquashedPolicyMatchesAfterReload) {
   for (bool bounded : {false, true}) {
     c.bounded_mean = bounded;
     c.init_mean = bounded ? 0.7 : 2.0;
-    GaussianPolicy p = make_policy(c, mlp_spec(), 3);
+    GaussianPolicy p = make_policy(c, export_mlp_spec(), 3);
     const fs::path path = out_dir() / "tanh_policy.pt";
     export_policy(p, path.string());
     auto m = torch::jit::load(path.string());
-    const auto obs = random_obs(mlp_spec(), 64);
+    const auto obs = random_obs(export_mlp_spec(), 64);
     const auto expect = p->to_env_action(p->mean_action(obs));
     expect_agree(m.forward({obs}).toTensor(), expect);
   }
@@ -116,7 +116,7 @@ TEST(PolicyExport, ConvMwrPolicyMatchesAndRunsAsController) {
   c.network = "conv";
   c.heads = "mwr";
   c.per_ramp_log_std = true;
-  const EnvSpec spec = conv_spec();
+  const EnvSpec spec = export_conv_spec();
   GaussianPolicy p = make_policy(c, spec, 2);
   const fs::path dir = out_dir();
   const fs::path path = dir / "policy.pt";
@@ -145,11 +145,11 @@ TEST(PolicyExport, ConvMwrPolicyMatchesAndRunsAsController) {
 TEST(PolicyExport, MismatchedFilesAreRejected) {
   torch::set_num_threads(1);
   const fs::path dir = out_dir();
-  GaussianPolicy p = make_policy(PolicyConfig{}, mlp_spec(), 3);
+  GaussianPolicy p = make_policy(PolicyConfig{}, export_mlp_spec(), 3);
   const fs::path mlp_path = dir / "other_policy.pt";
   export_policy(p, mlp_path.string());
   try {
-    TorchScriptController ctl(mlp_path.string(), conv_spec());
+    TorchScriptController ctl(mlp_path.string(), export_conv_spec());
     FAIL() << "an mlp policy for obs [5] was accepted for obs [20, 3]";
   } catch (const InputError& e) {
     const std::string msg = e.what();
@@ -163,14 +163,14 @@ TEST(PolicyExport, MismatchedFilesAreRejected) {
   foreign.define("def forward(self, x):\n    return torch.matmul(x.reshape([x.size(0), 7]), self.w.t())\n");
   const fs::path foreign_path = dir / "foreign.pt";
   foreign.save(foreign_path.string());
-  EXPECT_THROW(TorchScriptController(foreign_path.string(), conv_spec()), InputError);
+  EXPECT_THROW(TorchScriptController(foreign_path.string(), export_conv_spec()), InputError);
   // ... which does accept 7 inputs but returns 3 actions where the env wants 2.
-  EnvSpec seven = mlp_spec();
+  EnvSpec seven = export_mlp_spec();
   seven.observation = Box::unbounded({7});
   EXPECT_THROW(TorchScriptController(foreign_path.string(), seven), InputError);
 
   const fs::path junk = dir / "junk.pt";
   std::ofstream(junk) << "not a zip archive";
-  EXPECT_THROW(TorchScriptController(junk.string(), conv_spec()), InputError);
-  EXPECT_THROW(TorchScriptController((dir / "missing.pt").string(), conv_spec()), InputError);
+  EXPECT_THROW(TorchScriptController(junk.string(), export_conv_spec()), InputError);
+  EXPECT_THROW(TorchScriptController((dir / "missing.pt").string(), export_conv_spec()), InputError);
 }

@@ -2,7 +2,7 @@
 // Advantages of a batch: baseline values, GAE (core/advantage.hpp), optional centring; then the
 // baseline is refitted on the lambda-returns, after the advantages were computed (as rllab).
 // Distributed: GAE runs on each rank's own episodes; statistics and the fit span all ranks.
-#include <torch/torch.h>
+#include "core/torch/torch_api.hpp"
 
 #include "agents/policies/baseline.hpp"
 #include "agents/policies/gaussian_policy.hpp"

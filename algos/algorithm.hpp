@@ -2,7 +2,7 @@
 // The policy update of one iteration, common to VPG, NPO (TRPO, TNPG) and PPO. Every objective
 // includes the policy's regulariser (the MWR penalty, paper section "Mutual Weight
 // Regularization") and the optional entropy bonus.
-#include <torch/torch.h>
+#include "core/torch/torch_api.hpp"
 
 #include <map>
 #include <memory>

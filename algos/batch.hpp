@@ -1,6 +1,6 @@
 #pragma once
 // A batch of experience: T steps of N envs, time-major (row t * N + i).
-#include <torch/torch.h>
+#include "core/torch/torch_api.hpp"
 
 #include <cstdint>
 #include <vector>

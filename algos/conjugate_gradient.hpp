@@ -2,7 +2,7 @@
 // Conjugate gradient for A x = b with A symmetric positive definite, given only the product
 // v -> A v (Hestenes & Stiefel 1952; Nocedal & Wright, Algorithm 5.2). Exact in at most n
 // iterations for an n x n system, up to rounding.
-#include <torch/torch.h>
+#include "core/torch/torch_api.hpp"
 
 #include <functional>
 

@@ -1,6 +1,6 @@
 #pragma once
 // Parameters as one flat vector (the natural-gradient methods work on theta in R^n).
-#include <torch/torch.h>
+#include "core/torch/torch_api.hpp"
 
 #include <vector>
 

@@ -3,7 +3,7 @@
 // episodes from a seed derived from (seed, iteration), so an iteration depends only on the
 // policy and that seed (a resumed run repeats an uninterrupted one); episodes cut by the end
 // of the batch are treated as time-truncated and bootstrapped.
-#include <torch/torch.h>
+#include "core/torch/torch_api.hpp"
 
 #include "agents/policies/gaussian_policy.hpp"
 #include "algos/batch.hpp"

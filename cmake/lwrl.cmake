@@ -7,9 +7,9 @@ endfunction()
 
 # Unity builds (CMake UNITY_BUILD): a target's sources compiled as a few larger translation
 # units, at most LWRL_UNITY_MAX sources each, in batches of even size. Worth it for torch code:
-# even with the precompiled header every torch translation unit spends ~11 s (gcc 12) on the
-# template instantiations <torch/torch.h> leaves pending, and on emitting the same inline torch
-# code again. -DLWRL_UNITY_BUILD=OFF compiles every source on its own (a quicker rebuild of one
+# even with the precompiled header every torch translation unit spends ~6 s (gcc 12) on the
+# template instantiations the torch headers leave pending (core/torch/torch_api.hpp), and on
+# emitting the same inline torch code again. -DLWRL_UNITY_BUILD=OFF compiles every source on its own (a quicker rebuild of one
 # edited file).
 option(LWRL_UNITY_BUILD "Compile the torch targets and the test programs as unity builds" ON)
 set(LWRL_UNITY_MAX 8 CACHE STRING "Most sources in one unity translation unit")
@@ -32,8 +32,8 @@ function(lwrl_unity target)
   target_compile_options(${target} PRIVATE -Wno-subobject-linkage)
 endfunction()
 
-# One precompiled torch header, built once (target lwrl_torch_pch) and reused by every
-# target that includes torch: compiling <torch/torch.h> from scratch takes ~20 s per file.
+# One precompiled torch header (core/torch/torch_api.hpp), built once (target lwrl_torch_pch)
+# and reused by every target that includes torch: parsing it takes ~20 s per file.
 # Torch targets are unity builds (lwrl_unity).
 function(lwrl_use_torch target)
   target_link_libraries(${target} PUBLIC ${TORCH_LIBRARIES})

@@ -1,6 +1,6 @@
 #pragma once
 // Activation functions selectable from the config by name (the paper uses tanh).
-#include <torch/torch.h>
+#include "core/torch/torch_api.hpp"
 
 #include <string>
 #include <vector>

@@ -2,7 +2,7 @@
 // Conv1D feature encoder over the cells of a discretized road (paper, Mutual Weight
 // Regularization: "3 convolutional layers ... create local features"). Same padding (zeros,
 // odd kernels), an activation after every layer: [B, C_in, N] -> [B, m, N], m = channels.back().
-#include <torch/torch.h>
+#include "core/torch/torch_api.hpp"
 
 #include <string>
 #include <vector>

@@ -1,7 +1,7 @@
 #pragma once
 // Multi-layer perceptron: Linear layers with an activation between them, none after the last
 // (paper, "Neural Networks for parametrized stochastic policies": 2x32 and 3x64, tanh).
-#include <torch/torch.h>
+#include "core/torch/torch_api.hpp"
 
 #include <string>
 #include <vector>

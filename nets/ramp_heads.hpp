@@ -6,7 +6,7 @@
 //   mwr:         (W_j, b_j) per ramp plus a reference (W_0, b_0) not used for control, and
 //                mwr_penalty() = alpha/2 * sum_j (||W_j - W_0||^2 + (b_j - b_0)^2)
 // Optionally a second output per ramp (a state-dependent log-std) with the same sharing.
-#include <torch/torch.h>
+#include "core/torch/torch_api.hpp"
 
 #include <string>
 #include <vector>

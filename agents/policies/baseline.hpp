@@ -1,7 +1,7 @@
 #pragma once
 // State-value baselines for advantage estimates (docs/algorithms.md): rllab's linear feature
 // baseline (ridge regression), a value network (MLP or conv encoder), or zero.
-#include <torch/torch.h>
+#include "core/torch/torch_api.hpp"
 
 #include <memory>
 #include <string>

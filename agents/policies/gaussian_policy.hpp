@@ -3,7 +3,7 @@
 // Networks for parametrized stochastic policies"; docs/algorithms.md: tanh MLP, state-
 // independent log-std initialised from the config). LibTorch 1.13 has no torch::distributions:
 // log-prob, entropy and KL are written out here.
-#include <torch/torch.h>
+#include "core/torch/torch_api.hpp"
 
 #include <string>
 #include <vector>

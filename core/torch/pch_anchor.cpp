@@ -1,2 +1,2 @@
 // Compiles the precompiled torch header once (target lwrl_torch_pch); see cmake/lwrl.cmake.
-#include <torch/torch.h>
+#include "core/torch/torch_api.hpp"

@@ -5,7 +5,7 @@
 // sum(rows held here) / (global count) on each rank and summed over the ranks, value and
 // gradient alike, so N ranks with B / N rows each take the step of one process with all B rows
 // (up to float rounding). In a single process every operation is the plain torch one.
-#include <torch/torch.h>
+#include "core/torch/torch_api.hpp"
 
 #include <utility>
 #include <vector>

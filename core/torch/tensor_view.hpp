@@ -1,6 +1,6 @@
 #pragma once
 // Views of lwrl's contiguous float buffers as tensors, without copies (torch::from_blob).
-#include <torch/torch.h>
+#include "core/torch/torch_api.hpp"
 
 #include "core/span.hpp"
 #include "core/vec_env.hpp"

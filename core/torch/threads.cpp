@@ -2,7 +2,7 @@
 
 #include <dlfcn.h>
 
-#include <torch/torch.h>
+#include "core/torch/torch_api.hpp"
 
 namespace lwrl {
 

@@ -1,6 +1,6 @@
 #pragma once
 // Small policies and batches for the algorithm tests.
-#include <torch/torch.h>
+#include "core/torch/torch_api.hpp"
 
 #include "agents/policies/gaussian_policy.hpp"
 #include "algos/algorithm.hpp"

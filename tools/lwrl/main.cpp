@@ -1,5 +1,5 @@
 // lwrl: train, evaluate and compare neural controllers for discretized PDEs (freeway traffic).
-#include <torch/torch.h>
+#include "core/torch/torch_api.hpp"
 
 #include <cstdlib>
 #include <iostream>

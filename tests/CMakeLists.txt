@@ -1,4 +1,6 @@
-# gtest suites, one executable per unit under test, mirroring the source folders.
+# gtest suites mirroring the source folders: a program per test file for the torch-free tests
+# (lwrl_test), a program per folder for the torch tests (lwrl_test_suite), a ctest entry per test
+# file either way (docs/build.md).
 add_library(lwrl_gtest_main STATIC support/gtest_main.cpp)
 target_link_libraries(lwrl_gtest_main PUBLIC GTest::gtest)
 target_include_directories(lwrl_gtest_main PRIVATE ${PROJECT_SOURCE_DIR})

@@ -106,7 +106,8 @@ class Ctm {
   // The proportional node model with every input's split ratios, unknown ones solved
   // (general_node.cpp).
   void step_general_node(const Node& nd, double t_s);
-  // The multi-class model (multi_class.cpp): layout from the scenario, one step, one node.
+  // The multi-class model: layout from the scenario (multi_class_layout.cpp), one step, one
+  // node (multi_class.cpp).
   void init_multi_class(const Scenario& s);
   void step_multi_class(double t_s, span<const double> rate_vph);
   void multi_class_node(const Node& nd, double t_s);

@@ -94,7 +94,13 @@ function(lwrl_test_suite program)
     lwrl_test_reuse_pch(${program})
     lwrl_unity(${program})
   endif()
-  foreach(f ${T_TESTS})
+  lwrl_file_tests(${program} ${T_TESTS})
+endfunction()
+
+# One ctest entry per test file of `program`, named after the file, that runs
+# `program --lwrl_test_file=FILE` (tests/support/gtest_file_filter.hpp).
+function(lwrl_file_tests program)
+  foreach(f ${ARGN})
     get_filename_component(name ${f} NAME_WE)
     get_filename_component(file ${f} NAME)
     add_test(NAME ${name} COMMAND ${program} --lwrl_test_file=${file})

@@ -16,12 +16,10 @@ function(lwrl_dist_test program)
   else()
     lwrl_test_reuse_pch(${program})
   endif()
+  lwrl_file_tests(${program} ${T_TESTS})
   foreach(f ${T_TESTS})
     get_filename_component(name ${f} NAME_WE)
     get_filename_component(file ${f} NAME)
-    add_test(NAME ${name} COMMAND ${program} --lwrl_test_file=${file})
-    set_tests_properties(${name} PROPERTIES ENVIRONMENT "LWRL_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
-                         SKIP_RETURN_CODE ${LWRL_SKIP_CODE})
     if(LWRL_HAVE_MPI)
       add_test(NAME ${name}_mpi2
                COMMAND ${LWRL_MPIEXEC_2} $<TARGET_FILE:${program}> --lwrl_test_file=${file})

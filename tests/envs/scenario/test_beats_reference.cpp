@@ -1,5 +1,5 @@
 // lwrl's CTM against BeATS runs of the same files (reference outputs in
-// $LWRL_BEATS_DIR/reference, else <source>/../shared/data/beats/reference; skipped when absent):
+// $LWRL_BEATS_DIR/reference, else the default BeATS folder of tests/support; skipped when absent):
 // the unmetered day, 12:00-16:00, of the 210E file and of the I-680 N file (mainline + HOV
 // lanes, HOV cells of their own with SOVs barred from them from 14:55): VHT and VMT within 1 %,
 // the 5-minute density field within a relative RMS bound, the start of congestion within 10 min.

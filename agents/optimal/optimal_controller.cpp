@@ -73,12 +73,10 @@ MeteringProblem metering_problem_for_day(const Freeway& env, uint64_t seed) {
     for (double& v : p.scenario.on_ramps[j].demand_vph.values) v *= f[1 + j];
   // The env's warm-up again on the scaled scenario: the same state, or the factors are wrong.
   Ctm ctm(p.scenario);
-  if (env.starts_from_initial_vehicles()) {
-    std::vector<double> hov;
-    for (const HovCell& h : p.scenario.hov_cells) hov.push_back(h.initial_vehicles);
+  if (env.starts_from_initial_vehicles())
     ctm.set_state(p.scenario.initial_vehicles,
-                  std::vector<double>(p.scenario.on_ramps.size(), 0.0), hov);
-  }
+                  std::vector<double>(p.scenario.on_ramps.size(), 0.0),
+                  p.scenario.hov_initial_vehicles());
   const int steps = static_cast<int>(std::lround(env.warmup_s() / ctm.dt()));
   double t = env.config().start_s - env.warmup_s();
   for (int k = 0; k < steps; ++k, t += ctm.dt()) ctm.step(t, {});

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "core/error.hpp"
+#include "envs/ctm/scenario_checks.hpp"
 #include "envs/scenario/validate.hpp"
 
 namespace lwrl {
@@ -15,15 +16,8 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-[[noreturn]] void bad(const Scenario& s, const std::string& what) {
-  throw InputError("scenario '" + s.name + "': " + what);
-}
-
-bool finite_non_negative(const Profile& p, double hi = kInf, bool nan_ok = false) {
-  for (double v : p.values)
-    if (!(nan_ok && std::isnan(v)) && (!std::isfinite(v) || v < 0 || v > hi)) return false;
-  return std::isfinite(p.dt_s) && p.dt_s > 0 && std::isfinite(p.start_s);
-}
+using ctm_detail::bad;
+using ctm_detail::finite_non_negative;
 
 void validate(const Scenario& s) {
   if (s.cells.empty()) bad(s, "no mainline cells");
@@ -200,11 +194,10 @@ void Ctm::set_state(span<const double> vehicles, span<const double> queues,
     mc_.hov_total[h] = v;
   }
   // Every cell and queue takes the mainline demand's mix at the day start.
+  double sum = 0;
+  for (std::size_t c = 0; c < C; ++c) sum += mc_.mix[c].at(mix_time_s_);
   for (std::size_t c = 0; c < C; ++c) {
-    const Profile& p = mc_.mix[c];
-    double sum = 0;
-    for (std::size_t d = 0; d < C; ++d) sum += mc_.mix[d].at(mix_time_s_);
-    const double share = sum > 0 ? p.at(mix_time_s_) / sum : 1.0 / C;
+    const double share = sum > 0 ? mc_.mix[c].at(mix_time_s_) / sum : 1.0 / C;
     for (std::size_t i = 0; i < N; ++i) mc_.n[i * C + c] = n_[i] * share;
     for (std::size_t h = 0; h < num_hov_cells(); ++h) mc_.n[(N + h) * C + c] = mc_.hov_total[h] * share;
     for (std::size_t j = 0; j < queue_.size(); ++j) mc_.queue[j * C + c] = queue_[j] * share;

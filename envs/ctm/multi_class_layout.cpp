@@ -6,8 +6,8 @@
 #include <limits>
 #include <string>
 
-#include "core/error.hpp"
 #include "envs/ctm/ctm.hpp"
+#include "envs/ctm/scenario_checks.hpp"
 #include "envs/scenario/validate.hpp"
 
 namespace lwrl {
@@ -15,21 +15,8 @@ namespace {
 
 constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
 
-[[noreturn]] void bad(const Scenario& s, const std::string& what) {
-  throw InputError("scenario '" + s.name + "': " + what);
-}
-
-bool ratios_ok(const Profile& p) {
-  for (double v : p.values)
-    if (!std::isnan(v) && !(v >= 0 && v <= 1)) return false;
-  return std::isfinite(p.dt_s) && p.dt_s > 0 && std::isfinite(p.start_s);
-}
-
-bool demand_ok(const Profile& p) {
-  for (double v : p.values)
-    if (!(v >= 0) || !std::isfinite(v)) return false;
-  return std::isfinite(p.dt_s) && p.dt_s > 0 && std::isfinite(p.start_s);
-}
+using ctm_detail::bad;
+using ctm_detail::finite_non_negative;
 
 }  // namespace
 
@@ -43,7 +30,7 @@ void Ctm::init_multi_class(const Scenario& s) {
       bad(s, what + ": " + std::to_string(p.size()) + " demand profiles by type for " +
                  std::to_string(C) + " vehicle types");
     for (const Profile& q : p)
-      if (!demand_ok(q)) bad(s, what + ": demand by type must be finite, non-negative values with dt_s > 0");
+      if (!finite_non_negative(q)) bad(s, what + ": demand by type must be finite, non-negative values with dt_s > 0");
   };
   by_type(s.mainline_demand_by_type_vph, "mainline");
   for (std::size_t j = 0; j < R; ++j) by_type(s.on_ramps[j].demand_by_type_vph, "on-ramp " + std::to_string(j));
@@ -106,7 +93,7 @@ void Ctm::init_multi_class(const Scenario& s) {
       bad(s, at + "input must be the general-purpose cell, the HOV cell or an on-ramp");
     }
     if (l.node == static_cast<int>(N) || mc_.hov_at[l.node] < 0) bad(s, at + "no HOV cell downstream of the node");
-    if (!ratios_ok(l.to_hov)) bad(s, at + "to_hov must be in [0, 1], or NaN where unknown");
+    if (!finite_non_negative(l.to_hov, 1.0, true)) bad(s, at + "to_hov must be in [0, 1], or NaN where unknown");
     mc_.choice_of[(static_cast<std::size_t>(mc_.slot_begin[l.node] + slot)) * C + l.type] = static_cast<int>(mc_.choice.size());
     mc_.choice.push_back(l.to_hov);
   }

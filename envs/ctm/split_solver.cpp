@@ -16,39 +16,6 @@ constexpr double kTol = 1e-12;
 // Demand-to-supply ratio of an output; an output without supply never fills up to a level.
 double ds_ratio(double known, double supply) { return supply > 0 ? known / supply : kInf; }
 
-// The two steps below for exactly two unknown outputs a and b with supply (a diverge, or the
-// two lane groups), without the loops; false where that is not the case.
-bool two_unknowns(double demand, span<const double> supply, span<double> known, span<double> beta,
-                  std::uint64_t unknown, double rest) {
-  std::size_t a = 64, b = 64;
-  for (std::size_t j = 0; j < beta.size(); ++j)
-    if ((unknown >> j) & 1u) {
-      if (a == 64) a = j;
-      else if (b == 64) b = j;
-      else return false;
-    }
-  if (b == 64 || !(supply[a] > 0) || !(supply[b] > 0)) return false;
-  if (demand > 0) {
-    const double ra = known[a] / supply[a], rb = known[b] / supply[b];
-    const double hi = std::max(ra, rb);
-    if (hi - std::min(ra, rb) > kTol * std::max(1.0, hi)) {
-      const std::size_t l = ra < rb ? a : b;
-      const double send = std::min(demand * rest, hi * supply[l] - known[l]);
-      beta[l] += send / demand;
-      rest -= send / demand;
-      known[l] += send;
-    }
-  }
-  if (rest > kTol) {
-    const double total = supply[a] + supply[b];
-    for (std::size_t j : {a, b}) {
-      beta[j] += rest * supply[j] / total;
-      known[j] += demand * rest * supply[j] / total;
-    }
-  }
-  return true;
-}
-
 }  // namespace
 
 void solve_unknown_splits(double demand, span<const double> supply, span<double> known_demand,
@@ -67,7 +34,6 @@ void solve_unknown_splits(double demand, span<const double> supply, span<double>
   }
   auto is_unknown = [&](std::size_t j) { return (unknown >> j) & 1u; };
   if (unknown == 0 || !(rest > kTol)) return;
-  if (two_unknowns(demand, supply, known_demand, beta, unknown, rest)) return;
 
   // 1. Raise the least loaded unknown outputs to the most loaded one's ratio.
   if (demand > 0) {

@@ -178,9 +178,7 @@ void Freeway::reset(uint64_t seed, span<float> obs) {
   ctm_.reset();
   if (from_initial_) {
     const std::vector<double> no_queues(scenario_.on_ramps.size(), 0.0);
-    std::vector<double> hov;
-    for (const HovCell& h : scenario_.hov_cells) hov.push_back(h.initial_vehicles);
-    ctm_.set_state(scenario_.initial_vehicles, no_queues, hov);
+    ctm_.set_state(scenario_.initial_vehicles, no_queues, scenario_.hov_initial_vehicles());
   }
   t_s_ = config_.start_s - warmup_s_;
   advance(warmup_s_, false);  // warm-up without metering

@@ -54,7 +54,7 @@ class Importer {
   void make_lane_choices(Scenario& s);
   std::vector<Profile> demand_by_type(const BeatsLink& l, const std::string& begin_node) const;
   const BeatsSplit* split_of(const std::string& node, const std::string& in,
-                             const std::string& out, int type) const;
+                             const std::string& out, int type);
   Cell one_wave_speed(Cell c, const BeatsLink& l);
   Profile demand_into(const BeatsLink& l, const std::string& begin_node) const;
   Profile mainline_demand() const;
@@ -103,6 +103,8 @@ class Importer {
   std::set<std::string> hov_beside_, dropped_;   // HOV links beside the mainline; left out
   std::vector<const BeatsLink*> hov_links_;       // HOV links beside, upstream to downstream
   std::vector<const BeatsLink*> hov_cell_link_;   // per HOV cell, its link
+  // The file's split series by node, link_in, link_out and type index (built on first use).
+  std::map<std::string, const BeatsSplit*> split_index_;
   std::map<std::size_t, std::vector<const BeatsLink*>> hov_over_;  // chain index -> HOV beside
   std::map<std::string, Profile> estimated_;    // off-ramp -> split from its flow
   std::map<std::string, double> node_x_;        // mainline node -> position (m)

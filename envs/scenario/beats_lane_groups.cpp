@@ -63,12 +63,15 @@ std::vector<Profile> Importer::demand_by_type(const BeatsLink& l, const std::str
 // The file's ratio series from link_in to link_out at a node for one vehicle type (nullptr
 // where it gives none).
 const BeatsSplit* Importer::split_of(const std::string& node, const std::string& in,
-                                     const std::string& out, int type) const {
-  for (const BeatsSplit& sp : net_.splits)
-    if (sp.node == node && sp.link_in == in && sp.link_out == out &&
-        net_.type_index(sp.vehicle_type) == type)
-      return &sp;
-  return nullptr;
+                                     const std::string& out, int type) {
+  auto key = [](const std::string& n, const std::string& i, const std::string& o, int t) {
+    return n + '\n' + i + '\n' + o + '\n' + std::to_string(t);
+  };
+  if (split_index_.empty())
+    for (const BeatsSplit& sp : net_.splits)
+      split_index_.emplace(key(sp.node, sp.link_in, sp.link_out, net_.type_index(sp.vehicle_type)), &sp);
+  auto it = split_index_.find(key(node, in, out, type));
+  return it == split_index_.end() ? nullptr : it->second;
 }
 
 // Lane choices where an HOV link begins: per input (the general-purpose link, the HOV link

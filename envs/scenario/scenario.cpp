@@ -24,6 +24,12 @@ double Cell::congestion_wave_kph() const {
   return capacity_vph_per_lane / (jam_density() - critical_density());
 }
 
+std::vector<double> Scenario::hov_initial_vehicles() const {
+  std::vector<double> v;
+  for (const HovCell& h : hov_cells) v.push_back(h.initial_vehicles);
+  return v;
+}
+
 double Scenario::length_m() const {
   double l = 0;
   for (const auto& c : cells) l += c.length_m;

@@ -115,6 +115,7 @@ struct Scenario {
   std::vector<LaneChoice> lane_choices;
   // HOV cells or several vehicle types: the CTM runs its multi-class step (docs/ctm.md).
   bool multi_class() const { return !hov_cells.empty() || vehicle_types.size() > 1; }
+  std::vector<double> hov_initial_vehicles() const;  // per HOV cell
   double length_m() const;
 };
 

@@ -114,11 +114,9 @@ LwrlDay lwrl_day(const Scenario& s, const Reference& ref) {
   const double interval = 300, first = ref.beats.interval_start_s.front();
   const double end = ref.beats.interval_start_s.back() + interval;
   double t = std::isfinite(s.day_start_s) ? s.day_start_s : 0.0;
-  if (!s.initial_vehicles.empty()) {
-    std::vector<double> hov;
-    for (const HovCell& h : s.hov_cells) hov.push_back(h.initial_vehicles);
-    ctm.set_state(s.initial_vehicles, std::vector<double>(ctm.num_on_ramps(), 0.0), hov);
-  }
+  if (!s.initial_vehicles.empty())
+    ctm.set_state(s.initial_vehicles, std::vector<double>(ctm.num_on_ramps(), 0.0),
+                  s.hov_initial_vehicles());
   day.field.interval_start_s = ref.beats.interval_start_s;
   day.field.veh.assign(ref.beats.veh.size(), std::vector<double>(L, 0.0));
   std::vector<int> steps(ref.beats.veh.size(), 0);

@@ -7,6 +7,7 @@
 #include <CoinPackedMatrix.hpp>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <chrono>
 #include <cmath>
@@ -44,6 +45,13 @@ class FdMessages : public CoinMessageHandler {
 
 enum class Outcome { optimal, infeasible, unbounded, stopped };
 
+Outcome outcome_of(const ClpSimplex& model) {
+  if (model.isProvenOptimal()) return Outcome::optimal;
+  if (model.isProvenPrimalInfeasible()) return Outcome::infeasible;
+  if (model.isProvenDualInfeasible()) return Outcome::unbounded;
+  return Outcome::stopped;
+}
+
 Outcome run(ClpSimplex& model, const std::string& method) {
   ClpSolve solve;
   if (method == "dual") solve.setSolveType(ClpSolve::useDual);
@@ -58,10 +66,19 @@ Outcome run(ClpSimplex& model, const std::string& method) {
   // Optimal row's LP is solved beside training (ClpSolve special option 2: interrupt handling).
   solve.setSpecialOption(2, 1);
   model.initialSolve(solve);
-  if (model.isProvenOptimal()) return Outcome::optimal;
-  if (model.isProvenPrimalInfeasible()) return Outcome::infeasible;
-  if (model.isProvenDualInfeasible()) return Outcome::unbounded;
-  return Outcome::stopped;
+  return outcome_of(model);
+}
+
+// The dual simplex from a given basis (statuses of the columns, then of the rows), no
+// presolve: a basis that is optimal for a program of nearly the same bounds (the previous MPC
+// solve, shifted) stays dual feasible when only the bounds and right-hand sides moved, so the
+// dual simplex needs few pivots. CLP replaces what is singular or missing with slacks.
+Outcome run_from(ClpSimplex& model, const std::vector<unsigned char>& basis) {
+  const int C = model.numberColumns(), R = model.numberRows();
+  for (int i = 0; i < C; ++i) model.setColumnStatus(i, static_cast<ClpSimplex::Status>(basis[i]));
+  for (int i = 0; i < R; ++i) model.setRowStatus(i, static_cast<ClpSimplex::Status>(basis[C + i]));
+  model.dual(0);
+  return outcome_of(model);
 }
 
 }  // namespace
@@ -115,8 +132,14 @@ LpSolution detail::solve_lp_to_fd(const LinearProgram& lp, const std::string& wh
   const auto col_lo = clp_bounds(lp.col_lo), col_hi = clp_bounds(lp.col_hi);
   const auto row_lo = clp_bounds(lp.row_lo), row_hi = clp_bounds(lp.row_hi);
   FdMessages messages(progress_fd);
-  // The requested method, then the simplex methods not tried yet, each on a fresh model.
-  std::vector<std::string> methods{options.method};
+  // A start basis first (warm), then the requested method, then the simplex methods not tried
+  // yet, each on a fresh model.
+  const bool warm = options.start_basis.size() == lp.num_cols() + lp.num_rows() &&
+                    std::all_of(options.start_basis.begin(), options.start_basis.end(),
+                                [](unsigned char c) { return c <= ClpSimplex::isFixed; });
+  std::vector<std::string> methods;
+  if (warm) methods.push_back("warm dual");
+  methods.push_back(options.method);
   for (const char* m : {"dual", "primal"})
     if (options.method != m) methods.push_back(m);
   std::string tried;
@@ -130,7 +153,8 @@ LpSolution detail::solve_lp_to_fd(const LinearProgram& lp, const std::string& wh
     }
     model.loadProblem(matrix, col_lo.data(), col_hi.data(), lp.cost.data(), row_lo.data(),
                       row_hi.data());
-    const Outcome outcome = run(model, method);
+    const Outcome outcome = method == "warm dual" ? run_from(model, options.start_basis)
+                                                  : run(model, method);
     if (outcome == Outcome::infeasible)
       throw InputError(what + ": the linear program is infeasible (no plan keeps every "
                               "constraint, e.g. a ramp queue limit that even the maximum rate "
@@ -151,6 +175,12 @@ LpSolution detail::solve_lp_to_fd(const LinearProgram& lp, const std::string& wh
     s.x.assign(x, x + lp.num_cols());
     s.objective = model.objectiveValue();
     s.iterations = model.numberIterations();
+    // A vertex's basis (the barrier without crossover ends inside the optimal face: none).
+    if (method != "barrier-nocross") {
+      const unsigned char* st = model.statusArray();
+      s.basis.resize(lp.num_cols() + lp.num_rows());
+      for (std::size_t i = 0; i < s.basis.size(); ++i) s.basis[i] = st[i] & 7;  // less CLP's flags
+    }
     s.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return s;
   }

@@ -4,6 +4,7 @@
 // and row by row by the metering LP (metering_lp.cpp), solved by solve_lp (clp_solver.cpp).
 #include <atomic>
 #include <cstddef>
+#include <cstdint>
 #include <initializer_list>
 #include <limits>
 #include <string>
@@ -18,12 +19,26 @@ struct LinearProgram {
   std::vector<double> row_lo, row_hi;
   std::vector<int> entry_row, entry_col;
   std::vector<double> entry_value;
+  // A key per column and row, for warm starts across programs built block by block in the same
+  // pattern (the metering LP: one block per time step): the block's key and the position in it.
+  // Columns and rows added outside a block get keys of block 0.
+  std::vector<int64_t> col_key, row_key;
 
   int add_col(double lo, double hi, double c) {
     col_lo.push_back(lo);
     col_hi.push_back(hi);
     cost.push_back(c);
+    col_key.push_back(block_ + col_ord_++);
     return static_cast<int>(cost.size()) - 1;
+  }
+  void begin_block(int64_t key) {
+    block_ = key << 32;
+    col_ord_ = row_ord_ = 0;
+  }
+  // Leaves positions free in this block for columns and rows that other blocks have here.
+  void skip(int cols, int rows) {
+    col_ord_ += cols;
+    row_ord_ += rows;
   }
   // lo <= sum coef x_col <= hi.
   void add_row(double lo, double hi, std::initializer_list<std::pair<int, double>> terms) {
@@ -33,6 +48,7 @@ struct LinearProgram {
   void add_row_begin(double lo, double hi) {
     row_lo.push_back(lo);
     row_hi.push_back(hi);
+    row_key.push_back(block_ + row_ord_++);
   }
   void add_term(int col, double coef) {  // to the last row added
     if (coef == 0) return;
@@ -43,6 +59,9 @@ struct LinearProgram {
   std::size_t num_cols() const { return cost.size(); }
   std::size_t num_rows() const { return row_lo.size(); }
   std::size_t num_entries() const { return entry_value.size(); }
+
+ private:
+  int64_t block_ = 0, col_ord_ = 0, row_ord_ = 0;
 };
 
 struct LpSolution {
@@ -51,6 +70,10 @@ struct LpSolution {
   int iterations = 0;
   double seconds = 0;
   bool cached = false;  // reused from the cache (lp_cache.hpp), not solved
+  // The optimal basis (a status per column, then per row, in CLP's codes: basic, at the lower
+  // bound, at the upper bound, ...) when a simplex method found the optimum; empty after the
+  // barrier without crossover, whose optimum is not a vertex, and for a cached solution.
+  std::vector<unsigned char> basis;
 };
 
 struct LpSolveOptions {
@@ -65,6 +88,12 @@ struct LpSolveOptions {
   double progress_every_s = 15;
   bool progress = false;
   const std::atomic<bool>* cancel = nullptr;
+  // A basis to start from (LpSolution::basis of a program of the same shape, e.g. the previous
+  // MPC solve shifted in time): the dual simplex from it, without presolve, instead of
+  // `method` from scratch. A basis that does not fit (wrong size) is ignored; one that is
+  // singular or not a basis CLP repairs with slacks; a warm solve that stops without a proven
+  // status falls back to `method`.
+  std::vector<unsigned char> start_basis;
 };
 
 // The first thing that makes `lp` unfit for a solver, or "" when it is fit: a NaN or infinite

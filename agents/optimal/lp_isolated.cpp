@@ -19,7 +19,8 @@
 namespace lwrl {
 namespace {
 
-// The child: solve, then one 'S' record (objective, iterations, seconds, x) or one 'E' record
+// The child: solve, then one 'S' record (objective, iterations, seconds, x, the basis when
+// there is one) or one 'E' record
 // (the error text). Never returns.
 [[noreturn]] void child(int fd, const LinearProgram& lp, const std::string& what,
                         const LpSolveOptions& options) {
@@ -41,6 +42,7 @@ namespace {
     put(&it, sizeof it);
     put(&s.seconds, sizeof s.seconds);
     put(s.x.data(), s.x.size() * sizeof(double));
+    put(s.basis.data(), s.basis.size());
     if (!detail::write_record(fd, 'S', out.data(), out.size())) code = 3;
   } catch (const std::exception& e) {
     detail::write_record(fd, 'E', e.what(), std::strlen(e.what()));
@@ -160,7 +162,9 @@ LpSolution solve_lp_isolated(const LinearProgram& lp, const std::string& what,
                     ") without a solution");
   const std::string& bytes = error;
   const std::size_t head = sizeof(double) + sizeof(int32_t) + sizeof(double);
-  if (bytes.size() != head + lp.num_cols() * sizeof(double))
+  const std::size_t solution = head + lp.num_cols() * sizeof(double);
+  const std::size_t basis = lp.num_cols() + lp.num_rows();
+  if (bytes.size() != solution && bytes.size() != solution + basis)
     throw LpFailure(what + ": the LP solver sent a solution of the wrong size");
   LpSolution s;
   int32_t it = 0;
@@ -169,6 +173,7 @@ LpSolution solve_lp_isolated(const LinearProgram& lp, const std::string& what,
   s.iterations = it;
   s.x.resize(lp.num_cols());
   std::memcpy(s.x.data(), bytes.data() + head, lp.num_cols() * sizeof(double));
+  if (bytes.size() > solution) s.basis.assign(bytes.begin() + solution, bytes.end());
   s.seconds = elapsed();
   return s;
 }

@@ -5,6 +5,7 @@
 // cell densities, flows, queues and ramp flows of a CTM whose min() laws are relaxed to <=, plus
 // a small reward on every flow (weighted towards early steps) that makes the optimum's flows the
 // CTM's. docs/optimal_metering.md says which CTM the LP models and where it differs from envs/ctm.
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -42,13 +43,19 @@ struct MeteringLpOptions {
   // at capacity; the LP's value is then a lower bound on every controller's VHT).
   double capacity_margin = 0.02;
   bool queue_limits = true;  // the scenario's queue_limit_veh as hard bounds
+  // A warm start: the basis of an earlier plan of the same corridor and horizon, whose period
+  // began warm_shift_steps LP steps before this one's (MPC's previous solve); each step's
+  // columns and rows start as those of the step warm_shift_steps later in that plan (the last
+  // step's where it has none), and the dual simplex goes on from there.
+  const struct MeteringBasis* warm_start = nullptr;
+  int warm_shift_steps = 0;
   // Cost of every vehicle still in the network (cells and queues) at the end of the period, in
   // vehicle-steps (0: the paper's LP). MPC sets it so that a short horizon does not hoard
   // vehicles in the ramp queues, where they cost nothing past the horizon.
   double terminal_weight = 0;
   // The interior point method (far faster than simplex here), in a child process, with
   // progress lines in the log.
-  LpSolveOptions solver{"barrier-nocross", 0, 0, 15, true};
+  LpSolveOptions solver{"barrier-nocross", 0, 0, 15, true, nullptr, {}};
   std::string what;  // the name in errors and progress lines ("" : the scenario's)
 };
 
@@ -59,6 +66,13 @@ struct LpCellGroup {
   double vf_frac = 0, w_frac = 0;   // vf dt / L and w dt / L
   double capacity_veh = 0;          // per LP step (the lowest of its cells)
   double jam_veh = 0, critical_veh = 0;
+};
+
+// The optimal basis of a metering LP and the keys of its columns and rows (LinearProgram::
+// col_key: the LP step's block and the position in it), for a warm start of a later LP.
+struct MeteringBasis {
+  std::vector<unsigned char> status;  // LpSolution::basis (empty: none)
+  std::vector<int64_t> col_key, row_key;
 };
 
 struct MeteringPlan {
@@ -73,6 +87,8 @@ struct MeteringPlan {
   std::size_t rows = 0, cols = 0;
   double build_s = 0, solve_s = 0;
   int iterations = 0;
+  bool warm = false;    // solved from a warm start
+  MeteringBasis basis;  // empty when the solver ended inside the optimal face (no vertex)
 };
 
 std::vector<LpCellGroup> group_cells(const Scenario& scenario, double lp_dt_s);

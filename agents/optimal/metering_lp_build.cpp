@@ -90,6 +90,7 @@ BuiltLp build(const MeteringProblem& p, const MeteringLpOptions& o, const Scenar
   Q.resize(K + 1);
   std::vector<double> q_most(q0), Q_most(K + 1, p.upstream_queue);
   for (int k = 0; k <= K; ++k) {
+    lp.begin_block(2 * k);  // blocks (warm-start keys): the state at k, then step k's flows
     const double c = k < K ? 1.0 : o.terminal_weight;
     if (k > 0) Q_most[k] = Q_most[k - 1] + d_up[k - 1];
     for (std::size_t g = 0; g < NG; ++g)
@@ -129,6 +130,7 @@ BuiltLp build(const MeteringProblem& p, const MeteringLpOptions& o, const Scenar
   bbar_k.resize(K);
   alpha_k.resize(K);
   for (int k = 0; k < K; ++k) {
+    lp.begin_block(2 * k + 1);
     std::vector<int>& f = f_col[k];
     std::vector<int>& r = r_col[k];
     std::vector<double>& bbar = bbar_k[k];
@@ -279,6 +281,8 @@ BuiltLp build(const MeteringProblem& p, const MeteringLpOptions& o, const Scenar
         const int e = lp.add_col(0, std::max(0.0, G[g].jam_veh - G[g].critical_veh),
                                  o.congestion_penalty);
         lp.add_row(-G[g].critical_veh, inf, {{e, 1}, {n[k][g], -1}});
+      } else if (o.congestion_penalty > 0) {
+        lp.skip(1, 1);  // the same positions as in the other steps' blocks
       }
     }
   }

@@ -68,6 +68,11 @@ struct BuiltLp {
 // The LP of a validated problem (validate() first). `s`: the scenario with the LP's splits.
 BuiltLp build(const MeteringProblem& p, const MeteringLpOptions& o, const Scenario& s);
 
+// The start basis for `lp` from an earlier plan's basis `prev` whose period began `shift` LP
+// steps earlier (MeteringLpOptions::warm_start); empty when `prev` has none or another shape.
+std::vector<unsigned char> shifted_basis(const MeteringBasis& prev, const LinearProgram& lp,
+                                         int shift);
+
 // The plan of a solution of `b`: the LP's vehicle-hours and exits, the replayed rates.
 MeteringPlan extract(const MeteringProblem& p, const BuiltLp& b, const LpSolution& sol);
 

@@ -27,6 +27,7 @@ MpcOptions MpcOptions::read(const Config& c) {
   o.capacity_margin = c.get<double>("capacity_margin", o.capacity_margin, between(0.0, 0.5));
   o.time_budget_s = c.get<double>("time_budget_s", o.time_budget_s, positive());
   o.terminal_min = c.get<double>("terminal_min", o.terminal_min, non_negative());
+  o.warm_start = c.get<bool>("warm_start", o.warm_start);
   if (o.replan_s > o.horizon_s)
     c.fail("replan_s", "must not exceed horizon_s (" + std::to_string(o.horizon_s) + ")");
   return o;
@@ -52,6 +53,9 @@ MpcController::MpcController(const MpcOptions& options, const Env& env) : o_(opt
   lp_.terminal_weight = o_.terminal_min * 60 / lp_dt;
   lp_.solver.time_budget_s = o_.time_budget_s;
   lp_.solver.progress = false;
+  // A cold solve with warm starts to follow ends at a vertex (barrier, then crossover), whose
+  // basis the next solve starts from.
+  lp_.solver.method = o_.warm_start ? "barrier" : "barrier-nocross";
   lp_.what = "MPC LP (scenario '" + frame_.scenario.name + "')";
 }
 
@@ -60,6 +64,7 @@ void MpcController::reset(const Env& env) {
   plan_ = MeteringPlan{};
   plan_start_ = -1;
   next_solve_ = 0;
+  basis_ = MeteringBasis{};
 }
 
 void MpcController::act(const Env& env, span<const float> obs, span<float> action) {
@@ -72,6 +77,11 @@ void MpcController::act(const Env& env, span<const float> obs, span<float> actio
     take_ctm_state(f.ctm(), p);
     try {
       MeteringLpOptions lp = lp_;
+      // From the last solve's basis, shifted by the steps since it (none after a failure).
+      if (o_.warm_start && !basis_.status.empty() && plan_start_ >= 0) {
+        lp.warm_start = &basis_;
+        lp.warm_shift_steps = static_cast<int>(std::lround((d - plan_start_) * dt / plan_.lp_dt_s));
+      }
       try {
         plan_ = plan_optimal_metering(p, lp);
       } catch (const InputError& e) {
@@ -83,8 +93,14 @@ void MpcController::act(const Env& env, span<const float> obs, span<float> actio
       }
       plan_start_ = d;
       solve_s_ += plan_.build_s + plan_.solve_s;
+      iterations_ += plan_.iterations;
+      warm_solves_ += plan_.warm ? 1 : 0;
+      log().debug("MPC at {:.0f} s: {} solve, {} iterations, {:.2f} s", f.time_s(),
+                  plan_.warm ? "warm" : "cold", plan_.iterations, plan_.build_s + plan_.solve_s);
+      basis_ = std::move(plan_.basis);
     } catch (const std::exception& e) {
       ++failures_;
+      basis_ = MeteringBasis{};
       if (!warned_) log().warn("MPC at {:.0f} s: {}; keeping the previous plan", f.time_s(), e.what());
       warned_ = true;
     }

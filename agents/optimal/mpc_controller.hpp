@@ -3,8 +3,10 @@
 // replan_s seconds, from the CTM state the env is in now, the LP over the next horizon_s
 // seconds on the forecast demand (the scenario's mean day: no knowledge of the day's noise),
 // of which the first replan_s seconds of rates are applied; then again from the state reached.
-// Each solve runs in a child process (lp_isolated.hpp) with a time budget; a solve that fails
-// keeps the rest of the previous plan (or, without one, the maximum rates) and says so once.
+// Every solve but the first is warm-started from the previous one's optimal basis, shifted by
+// the re-plan period (metering_lp_warm.cpp), with the dual simplex. Each solve runs in a child
+// process (lp_isolated.hpp) with a time budget; a solve that fails keeps the rest of the
+// previous plan (or, without one, the maximum rates) and says so once.
 #include <string>
 
 #include "agents/optimal/metering_lp.hpp"
@@ -25,6 +27,8 @@ struct MpcOptions {
   // Cost of each vehicle left in the network at the horizon's end, in minutes (its remaining
   // time, roughly): without it the short horizon hoards vehicles in the ramp queues.
   double terminal_min = 15;
+  // Warm starts (off: every solve from scratch with the barrier, no crossover).
+  bool warm_start = true;
   static MpcOptions read(const Config& section);
 };
 
@@ -35,6 +39,8 @@ class MpcController : public Controller {
   void reset(const Env& env) override;
   void act(const Env& env, span<const float> obs, span<float> action) override;
   int solves() const { return solves_; }
+  int warm_solves() const { return warm_solves_; }
+  long iterations() const { return iterations_; }
   int failures() const { return failures_; }
   double solve_seconds() const { return solve_s_; }
 
@@ -46,7 +52,9 @@ class MpcController : public Controller {
   long plan_start_ = -1;   // decision index of plan_.rate_vph[0]
   long next_solve_ = 0;
   int per_replan_ = 1;
-  int solves_ = 0, failures_ = 0;
+  MeteringBasis basis_;    // of the last solve (empty: the next one starts cold)
+  int solves_ = 0, failures_ = 0, warm_solves_ = 0;
+  long iterations_ = 0;
   double solve_s_ = 0;
   bool warned_ = false;
 };

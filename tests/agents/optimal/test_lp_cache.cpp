@@ -49,7 +49,10 @@ TEST(LpCache, TheSameProgramIsSolvedOnceAndGivesTheSameSolution) {
   LinearProgram other = small_lp();
   other.cost[1] = 3;
   EXPECT_FALSE(solve_lp_cached(other, "test").cached);
-  EXPECT_NE(lp_hash(lp, {"dual"}), lp_hash(lp, {"barrier"}));
+  LpSolveOptions dual, barrier;
+  dual.method = "dual";
+  barrier.method = "barrier";
+  EXPECT_NE(lp_hash(lp, dual), lp_hash(lp, barrier));
   EXPECT_NE(lp_hash(lp, {}), lp_hash(other, {}));
 }
 
@@ -78,4 +81,27 @@ TEST(LpCache, OffMeansNoFiles) {
   EXPECT_FALSE(solve_lp_cached(lp, "test").cached);
   EXPECT_FALSE(solve_lp_cached(lp, "test").cached);
   ::unsetenv("LWRL_CACHE_DIR");
+}
+
+// A simplex solve's basis is stored with it and read back; a start basis is part of the key.
+// The small LP's optimum by hand: x at its upper bound 0.7, y basic (0.3), the row at its
+// lower bound 1 (nonbasic).
+TEST(LpCache, TheBasisIsKeptAndAStartBasisIsPartOfTheKey) {
+  TempCache cache;
+  const LinearProgram lp = small_lp();
+  LpSolveOptions dual;
+  dual.method = "dual";
+  const LpSolution a = solve_lp_cached(lp, "test", dual);
+  const std::vector<unsigned char> by_hand{2 /*x at upper*/, 1 /*y basic*/, 3 /*row at lower*/};
+  EXPECT_EQ(a.basis, by_hand);
+  const LpSolution b = solve_lp_cached(lp, "test", dual);
+  EXPECT_TRUE(b.cached);
+  EXPECT_EQ(b.basis, a.basis);
+  LpSolveOptions warm = dual;
+  warm.start_basis = a.basis;
+  EXPECT_NE(lp_hash(lp, warm), lp_hash(lp, dual));
+  const LpSolution c = solve_lp_cached(lp, "test", warm);
+  EXPECT_FALSE(c.cached);
+  EXPECT_EQ(c.iterations, 0);  // started at the optimum
+  EXPECT_EQ(c.x, a.x);
 }

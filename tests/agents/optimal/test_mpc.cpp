@@ -4,6 +4,7 @@
 // InputErrors naming the key.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 
 #include "agents/controllers/controllers.hpp"
@@ -62,6 +63,7 @@ TEST(Mpc, ReplanningMetersANoisyDayBetterThanNoRM) {
               static_cast<int>(day), m, mpc.solves(), mpc.solve_seconds(), n, a);
   EXPECT_EQ(mpc.failures(), 0);
   EXPECT_EQ(mpc.solves(), (env.spec().horizon + 9) / 10);  // every 10 decisions
+  EXPECT_EQ(mpc.warm_solves(), mpc.solves() - 1);          // all but the first
   EXPECT_LT(m, n);
 }
 
@@ -75,4 +77,47 @@ TEST(Mpc, BadOptionsAreInputErrors) {
   MpcOptions o;
   o.horizon_s = 1000;  // not a multiple of 32 s
   EXPECT_NE(input_error_of([&] { MpcController m(o, env); }).find("multiples"), std::string::npos);
+}
+
+// The warm start (metering_lp_warm.cpp): from its own optimal basis an LP needs no pivot; from
+// the basis of the LP 320 s earlier, shifted, with the CTM state reached under that plan, the
+// dual simplex reaches the cold solve's optimum in a fraction of a cold simplex's pivots.
+TEST(Mpc, WarmStartReachesTheColdOptimum) {
+  const FreewayConfig c = head_config(0);
+  Freeway env(c, lwrl::testing::corridor_head(builtin_i210e(), 70));
+  std::vector<float> obs(env.spec().obs_size()), act(env.spec().act_size());
+  env.reset(0, obs);
+  MeteringProblem p = metering_problem(env);
+  p.duration_s = 1920;  // MPC's horizon
+  MeteringLpOptions lp;
+  lp.solver.method = "barrier";  // with crossover: a vertex and its basis
+  lp.terminal_weight = 15 * 60 / 16.0;
+  const MeteringPlan first = plan_optimal_metering(p, lp);
+  ASSERT_FALSE(first.basis.status.empty());
+  MeteringLpOptions again = lp;
+  again.warm_start = &first.basis;
+  const MeteringPlan same = plan_optimal_metering(p, again);
+  EXPECT_TRUE(same.warm);
+  EXPECT_EQ(same.iterations, 0);
+  EXPECT_NEAR(same.lp_objective, first.lp_objective, 1e-7 * std::abs(first.lp_objective));
+
+  // 10 decisions (320 s, 20 LP steps) of the plan on the CTM, then the LP from there.
+  for (int d = 0; d < 10; ++d) {
+    for (std::size_t a = 0; a < act.size(); ++a) act[a] = static_cast<float>(first.rate_vph[d][a]);
+    env.step(act, obs);
+  }
+  MeteringProblem later = p;
+  later.start_s = env.time_s();
+  take_ctm_state(env.ctm(), later);
+  MeteringLpOptions shifted = lp, dual = lp;
+  shifted.warm_start = &first.basis;
+  shifted.warm_shift_steps = 20;
+  dual.solver.method = "dual";
+  const MeteringPlan warm = plan_optimal_metering(later, shifted);
+  const MeteringPlan cold = plan_optimal_metering(later, dual);
+  std::printf("320 s later: cold dual simplex %d pivots %.2f s, warm %d pivots %.2f s\n",
+              cold.iterations, cold.solve_s, warm.iterations, warm.solve_s);
+  EXPECT_TRUE(warm.warm);
+  EXPECT_NEAR(warm.lp_objective, cold.lp_objective, 1e-7 * std::abs(cold.lp_objective));
+  EXPECT_LT(warm.iterations * 5, cold.iterations);
 }

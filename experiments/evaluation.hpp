@@ -43,6 +43,12 @@ struct ComparisonRow {
 };
 
 std::vector<ComparisonRow> compare(const std::vector<Evaluation>& evals);
+
+// Where the "Bound" row is beaten: for each other row, the evaluation days on which its VHT is
+// below the Bound's (by more than 0.01 %), as a note for under the table ("" when it bounds
+// every row on every day, or there is no Bound row). The clairvoyant plan is a bound only where
+// the LP's model holds (no capacity drop, fixed split ratios, one lane group).
+std::string bound_violations(const std::vector<Evaluation>& evals);
 std::string format_table(const std::vector<ComparisonRow>& rows);    // aligned text
 std::string format_markdown(const std::vector<ComparisonRow>& rows);
 void write_comparison_csv(const std::vector<ComparisonRow>& rows, const std::string& path);

@@ -65,6 +65,10 @@ std::string write_report(const std::vector<Evaluation>& evals, const std::string
   std::string note;
   for (const auto& e : evals)
     if (!e.note.empty()) note += "\n" + e.note + "\n";
+  if (const std::string v = bound_violations(evals); !v.empty()) {
+    log().warn("{}", v);
+    note += "\n" + v + "\n";
+  }
   atomic_write(dir + "/" + stem + ".md", format_markdown(rows) + note);
   return format_table(rows) + note;
 }

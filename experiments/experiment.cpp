@@ -36,6 +36,7 @@ TrainConfig TrainConfig::read(const Config& c) {
   t.init = c.get<std::string>("init", t.init);
   t.checkpoint_every = c.get("checkpoint_every", t.checkpoint_every, at_least(1));
   t.eval_every = c.get("eval_every", t.eval_every, at_least(0));
+  t.snapshot_every = c.get("snapshot_every", t.snapshot_every, at_least(0));
   t.log_timings = c.get("log_timings", t.log_timings);
   return t;
 }

@@ -30,6 +30,10 @@ struct TrainConfig {
   // experiment file's folder (lwrl train --init makes it absolute first).
   std::string init;
   int checkpoint_every = 1; // iterations between checkpoints
+  // Every snapshot_every iterations (0: never), a copy of the run as it is then:
+  // snapshots/<iteration>/ with config.yaml and checkpoint.pt, a run directory of its own
+  // (lwrl compare --run, lwrl eval), e.g. for the learning curve on a corridor left out.
+  int snapshot_every = 0;
   int eval_every = 5;       // iterations between deterministic evaluation episodes (0: never)
   bool log_timings = true;  // false: wall-clock columns left empty, progress.csv byte-identical
   static TrainConfig read(const Config& c);

@@ -239,6 +239,8 @@ bool Trainer::run(const std::atomic<bool>* stop,
     if (root && (next_iteration_ % exp_.train.checkpoint_every == 0 ||
                  next_iteration_ == exp_.train.iterations || (stop && stop->load())))
       save_checkpoint();
+    if (root && exp_.train.snapshot_every > 0 && next_iteration_ % exp_.train.snapshot_every == 0)
+      save_snapshot();
     if (on_iteration) on_iteration(row);
   }
   return true;
@@ -259,6 +261,14 @@ Checkpoint Trainer::state() const {
 }
 
 void Trainer::save_checkpoint() const { state().save(run_.checkpoint()); }
+
+void Trainer::save_snapshot() const {
+  const std::string dir = run_.path + "/snapshots/" + std::to_string(next_iteration_);
+  std::filesystem::create_directories(dir);
+  std::filesystem::copy_file(run_.config(), dir + "/config.yaml",
+                             std::filesystem::copy_options::overwrite_existing);
+  state().save(dir + "/checkpoint.pt");
+}
 
 void Trainer::restore(const Checkpoint& c, const std::string& origin) {
   policy_from_bytes(policy_, c.at("policy"), origin);

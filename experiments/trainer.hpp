@@ -45,6 +45,7 @@ class Trainer {
   bool run(const std::atomic<bool>* stop = nullptr,
            const std::function<void(const ProgressRow&)>& on_iteration = {});
   void save_checkpoint() const;
+  void save_snapshot() const;  // snapshots/<iteration>/ (train.snapshot_every)
 
   GaussianPolicy& policy() { return policy_; }
   const EnvSpec& spec() const { return venv_->spec(); }

@@ -4,7 +4,9 @@
 # train a generalist without it, then evaluate it there zero-shot against NoRM and ALINEA over
 # 5 noisy days (experiments/generalist/corridor.yaml), as trained (G) and with its rate never
 # below ALINEA's (G_floor, env.floor_at_expert). Two trainings run side by side, one rank thread
-# each. The table (tools/generalist_table.py) goes to stdout and to OUT/loo.md.
+# each. Every 10 iterations a training keeps a snapshot (train.snapshot_every), each evaluated
+# there too (G over the 5 days): the zero-shot learning curve. The tables
+# (tools/generalist_table.py) go to stdout and to OUT/loo.md.
 #   tools/generalist_loo.sh [--iterations N] [--seeds "0 1"] [--out runs/loo] [--only TAG ...]
 # Needs $LWRL_BEATS_DIR with the corpus/ folder.
 set -euo pipefail
@@ -54,7 +56,7 @@ for seed in $seeds; do
     echo "training without $tag (seed $seed) -> $run" >&2
     "$lwrl" train "$exp" --seed "$seed" --no-eval --out "$run" \
       --set "env.exclude=[\"$scenario\"]" --set train.iterations="$iterations" \
-      --set train.ranks=1 >"$out/$tag.$seed.log" 2>&1 &
+      --set train.ranks=1 --set train.snapshot_every=10 >"$out/$tag.$seed.log" 2>&1 &
   done
 done
 wait
@@ -77,6 +79,15 @@ for seed in $seeds; do
     "$lwrl" compare "$eval_exp" "${sets[@]}" --run "G=$run" --run "G_floor=$run/floor" --no-optimal \
       --out "$run/zero_shot" >"$run/zero_shot.log" 2>&1 || {
       echo "generalist_loo: the evaluation on $tag failed, see $run/zero_shot.log" >&2; exit 1; }
+    # The learning curve on the held-out corridor: every snapshot, zero-shot (runs trained
+    # before snapshots existed have none).
+    if [[ -d $run/snapshots && ! -f $run/curve/compare.csv ]]; then
+      curve=()
+      for snap in $(ls "$run/snapshots" | sort -n); do curve+=(--run "G_$snap=$run/snapshots/$snap"); done
+      "$lwrl" compare "$eval_exp" "${sets[@]}" "${curve[@]}" --no-optimal --out "$run/curve" \
+        >"$run/curve.log" 2>&1 || {
+        echo "generalist_loo: the curve on $tag failed, see $run/curve.log" >&2; exit 1; }
+    fi
   done
 done
 "$py" "$here/tools/generalist_table.py" "$out" | tee "$out/loo.md"

@@ -7,6 +7,9 @@ row per corridor and generalist row: NoRM VHT, the paired VHT change of ALINEA a
 generalist against NoRM (mean over seeds of the 5-day means, +- their standard deviation over
 seeds when there are several), its share of ALINEA's gain, the queue hours and the longest ramp
 queue of each, and whether each does no harm (at most NoRM + 0.5 % on every seed).
+Then the zero-shot learning curves, from OUT/<corridor>/<seed>/curve/compare.csv (rows G_<k>:
+the snapshot after k iterations): the share of ALINEA's gain per snapshot, mean over the seeds
+that have one.
 
     tools/generalist_table.py runs/loo
 """
@@ -71,7 +74,34 @@ def main(argv):
               f"{statistics.mean(qa):.0f} / {statistics.mean(q['G']):.0f} / "
               f"{statistics.mean(q['G_floor']):.0f} | {statistics.mean(ma):.0f} / "
               f"{statistics.mean(m['G']):.0f} / {statistics.mean(m['G_floor']):.0f} | {harm} |")
+    print_curves(out)
     return 0
+
+
+def print_curves(out):
+    curves = {}  # corridor -> {iteration: [share per seed]}
+    for path in sorted(out.glob("*/*/curve/compare.csv")):
+        r = rows_of(path)
+        alinea = float(r["ALINEA"]["vht_change_paired_mean"])
+        if not alinea < 0:
+            continue
+        c = curves.setdefault(path.parent.parent.parent.name, {})
+        for label, row in r.items():
+            if label.startswith("G_") and label[2:].isdigit():
+                share = 100.0 * float(row["vht_change_paired_mean"]) / alinea
+                c.setdefault(int(label[2:]), []).append(share)
+    if not curves:
+        return
+    its = sorted({k for c in curves.values() for k in c})
+    print()
+    print("Zero-shot learning curve: share of ALINEA's gain on the held-out corridor after k "
+          "iterations (mean over seeds; seeds in brackets)")
+    print()
+    print("| held-out corridor | " + " | ".join(str(k) for k in its) + " |")
+    print("|---|" + "---|" * len(its))
+    for name, c in sorted(curves.items()):
+        cells = [f"{statistics.mean(c[k]):.0f} % ({len(c[k])})" if k in c else "" for k in its]
+        print(f"| {name} | " + " | ".join(cells) + " |")
 
 
 if __name__ == "__main__":

@@ -177,3 +177,30 @@ TEST(Determinism, SameConfigAndSeedGiveByteIdenticalProgress) {
     EXPECT_TRUE(progress[0] == progress[1]) << "progress.csv differs between two identical runs";
   }
 }
+
+// train.snapshot_every: a run directory of its own every K iterations, holding the state of
+// that iteration (the last one byte for byte the final checkpoint).
+TEST(Snapshots, EveryKIterationsARunDirectoryOfThatIteration) {
+  torch::set_num_threads(1);
+  std::vector<std::string> sets = kSmall;
+  sets[0] = "train.iterations=4";
+  sets.push_back("train.snapshot_every=2");
+  const Experiment exp = Experiment::load(source("experiments/pendulum/trpo.yaml"), sets);
+  const RunDir run = make_run_dir(fresh_dir("snapshots"), exp.name, exp.seed);
+  Trainer t(exp, run, false);
+  ASSERT_TRUE(t.run());
+  for (int k : {2, 4}) {
+    const std::string dir = run.path + "/snapshots/" + std::to_string(k);
+    ASSERT_TRUE(fs::exists(dir + "/config.yaml")) << dir;
+    const Checkpoint c = Checkpoint::load(dir + "/checkpoint.pt");
+    EXPECT_NE(c.entries.at("meta").find("iteration: " + std::to_string(k) + "\n"), std::string::npos);
+  }
+  EXPECT_FALSE(fs::exists(run.path + "/snapshots/1"));
+  EXPECT_FALSE(fs::exists(run.path + "/snapshots/3"));
+  auto bytes = [](const std::string& f) {
+    std::ifstream in(f, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  };
+  EXPECT_EQ(bytes(run.path + "/snapshots/4/checkpoint.pt"), bytes(run.checkpoint()));
+  fs::remove_all(run.path);
+}

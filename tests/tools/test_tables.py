@@ -2,7 +2,9 @@
 """Tests of the README's table helpers, run as a user runs them (a subprocess):
 tools/curve_table.py on a synthetic progress.csv (the rows every 10 iterations, values rounded)
 and tools/sweep_table.py on a synthetic sweep folder (the share of ALINEA's gain and its 95 %
-t-interval over the seeds, hand-computed); bad arguments exit 2 with a message and no table."""
+t-interval over the seeds, hand-computed); tools/generalist_table.py on a synthetic
+leave-one-out folder (shares and the zero-shot curve, hand-computed); bad arguments exit 2
+with a message and no table."""
 
 import os
 import subprocess
@@ -102,6 +104,38 @@ class SweepTable(unittest.TestCase):
             self.assertNotIn("| configuration |", out)
             if args:
                 self.assertIn("sweep_table.py:", err)
+
+
+class GeneralistTable(unittest.TestCase):
+    HEAD = ("approach,vht_mean,vht_change_paired_mean,queue_vht_mean,max_queue_veh_mean\n")
+
+    def write(self, path, rows):
+        os.makedirs(os.path.dirname(path), exist_ok=True)
+        with open(path, "w") as f:
+            f.write(self.HEAD)
+            f.writelines(f"{a},{v},{c},{q},{m}\n" for a, v, c, q, m in rows)
+
+    def setUp(self):
+        self.dir = tempfile.TemporaryDirectory()
+        base = [("NoRM", 1000, 0.0, 10, 5), ("ALINEA", 960, -4.0, 20, 8)]
+        for seed, (g, gf) in enumerate([(-2.0, -4.0), (-6.0, -3.0)]):
+            self.write(os.path.join(self.dir.name, "x", str(seed), "zero_shot", "compare.csv"),
+                       base + [("G", 980, g, 30, 9), ("G_floor", 970, gf, 25, 7)])
+        # curve of seed 1 only: after 10 iterations -1 %, after 20 -5 % (25 %, 125 %)
+        self.write(os.path.join(self.dir.name, "x", "1", "curve", "compare.csv"),
+                   base + [("G_10", 990, -1.0, 11, 5), ("G_20", 950, -5.0, 21, 6)])
+
+    def tearDown(self):
+        self.dir.cleanup()
+
+    def test_shares_and_curve(self):
+        rc, out, err = run("generalist_table.py", self.dir.name)
+        self.assertEqual(rc, 0, err)
+        lines = out.strip().splitlines()
+        # G: -2 and -6 % against ALINEA's -4: 50 % and 150 %, mean 100, sd 70.7; G_floor 100, 75
+        self.assertIn("| x (2 seeds) | 1000 | -4.00 +- 0.00 % | -4.00 +- 2.83 % | "
+                      "-3.50 +- 0.71 % | 100 +- 71 % / 88 +- 18 % |", out)
+        self.assertEqual(lines[-1], "| x | 25 % (1) | 125 % (1) |")
 
 
 if __name__ == "__main__":

@@ -1,10 +1,12 @@
 // optimal_lp_bench [SCENARIO] [--lp-dt S] [--method dual|primal|barrier] [--start-h H] [--hours H]
-// [--penalty P] [--margin M] [--no-drop] [--fixed-splits] [--log]: solves the optimal
+// [--penalty P] [--margin M] [--no-drop] [--fixed-splits] [--log] [--check-norm]: solves the optimal
 // metering LP of the freeway env on SCENARIO (default i210e: 12:00-16:00 after the 30 min
 // warm-up, decisions of 32 s, noise-free day), prints its size and times, then replays the plan
 // on the CTM and compares the VHT with the LP's and with NoRM, ALINEA and a fixed rate.
 // --no-drop and --fixed-splits simulate the LP's own CTM: no capacity drop, and unknown split
 // ratios at their free-flow values with on-ramp exits joined to the mainline (as the LP plans).
+// --check-norm: NoRM's trajectory put into the LP's rows, the rows it breaks listed
+// (metering_lp_check.hpp: where an LP above NoRM over-restricts).
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
@@ -19,6 +21,8 @@
 #include "envs/freeway/freeway.hpp"
 #include "envs/scenario/builtin.hpp"
 #include "envs/scenario/free_flow_splits.hpp"
+#include "envs/scenario/merged_lanes.hpp"
+#include "agents/optimal/metering_lp_check.hpp"
 
 using namespace lwrl;
 
@@ -29,6 +33,7 @@ int main(int argc, char** argv) {
     MeteringLpOptions lo;
     bool no_drop = false;       // the scenario without its capacity drop (the LP's CTM)
     bool fixed_splits = false;  // the scenario with the LP's split ratios (free_flow_splits.hpp)
+    bool check_norm = false;    // NoRM's trajectory against the LP's rows
     for (int i = 1; i < argc; ++i) {
       const std::string a = argv[i];
       if (a == "--lp-dt" && i + 1 < argc) lo.lp_dt_s = std::atof(argv[++i]);
@@ -36,18 +41,34 @@ int main(int argc, char** argv) {
       else if (a == "--log") lo.solver.log_level = 1;
       else if (a == "--no-drop") no_drop = true;
       else if (a == "--fixed-splits") fixed_splits = true;
+      else if (a == "--check-norm") check_norm = true;
       else if (a == "--start-h" && i + 1 < argc) fc.start_s = 3600 * std::atof(argv[++i]);
       else if (a == "--hours" && i + 1 < argc) fc.duration_s = 3600 * std::atof(argv[++i]);
       else if (a == "--penalty" && i + 1 < argc) lo.congestion_penalty = std::atof(argv[++i]);
       else if (a == "--margin" && i + 1 < argc) lo.capacity_margin = std::atof(argv[++i]);
       else if (!a.empty() && a[0] != '-') fc.scenario = a;
-      else throw InputError("usage: optimal_lp_bench [SCENARIO] [--lp-dt S] [--method M] [--start-h H] [--hours H] [--penalty P] [--margin M] [--no-drop] [--fixed-splits] [--log]");
+      else throw InputError("usage: optimal_lp_bench [SCENARIO] [--lp-dt S] [--method M] [--start-h H] [--hours H] [--penalty P] [--margin M] [--no-drop] [--fixed-splits] [--log] [--check-norm]");
     }
     Scenario scenario = resolve_scenario(fc.scenario, fc.scenario_base_dir);
     if (fixed_splits) scenario = with_free_flow_splits(scenario);
     if (no_drop)
       for (Cell& c : scenario.cells) c.capacity_drop = 0;
     auto env = std::make_unique<Freeway>(fc, scenario);
+    if (check_norm) {
+      const MeteringProblem p = metering_problem(*env);
+      const Scenario s = with_free_flow_splits(with_hov_merged(p.scenario));
+      metering_lp::validate(p, lo, s);
+      std::vector<float> obs(env->spec().obs_size());
+      env->reset(0, obs);
+      const auto broken = unmetered_violations(p, metering_lp::build(p, lo, s), env->ctm());
+      std::printf("NoRM's trajectory against the LP's rows: %zu kinds of rows broken\n",
+                  broken.size());
+      for (std::size_t i = 0; i < broken.size() && i < 25; ++i)
+        std::printf("  %-48s %5d steps, by %.2f veh in all, at most %.2f (step %d)\n",
+                    broken[i].kind.c_str(), broken[i].steps, broken[i].total_veh,
+                    broken[i].max_veh, broken[i].step);
+      return 0;
+    }
     OptimalController optimal(*env, lo);
     const MeteringPlan& p = optimal.plan();
     std::printf("scenario %s: %zu cells, %zu metered ramps, %d decisions\n",

@@ -12,6 +12,7 @@
 #include <string>
 
 #include "agents/controllers/controllers.hpp"
+#include "agents/optimal/metering_lp_check.hpp"
 #include "agents/optimal/optimal_controller.hpp"
 #include "core/episode.hpp"
 #include "envs/ctm/ctm.hpp"
@@ -120,4 +121,41 @@ TEST(LpRelaxation, SmallCorpusCorridorWithoutCapacityDropIsAtMostNoRMAndAlinea) 
   c.demand_noise = 0;
   const Vht v = vht_of(lp_ctm(import_beats(xml, {}, nullptr)), c, "smalltest_gated_HOV");
   expect_relaxation(v, "smalltest_gated_HOV");
+}
+
+// Put NoRM's own trajectory into the LP's rows (metering_lp_check.hpp): at the CTM's own step
+// (one cell a group) it keeps every row but the meter's floor, by a fraction of a vehicle; at
+// the default
+// 16 s step the cell groups' receiving rows forbid flows the CTM has (a group's line uses its
+// mean density, the CTM its first cell's), so there the LP is an approximation, not a bound.
+TEST(LpRelaxation, NoRMKeepsEveryRowAtTheCtmStepButNotEveryReceivingRowOfTheGroups) {
+  FreewayConfig c;
+  c.demand_noise = 0;
+  c.start_s = 15 * 3600;
+  c.duration_s = 3600;
+  Freeway env(c, lp_ctm(builtin_i210e()));
+  std::vector<float> obs(env.spec().obs_size());
+  env.reset(0, obs);
+  const MeteringProblem p = metering_problem(env);
+  MeteringLpOptions cells, groups;
+  cells.lp_dt_s = p.scenario.sim_dt_s;
+  metering_lp::validate(p, cells, p.scenario);
+  const auto at_cells = unmetered_violations(p, metering_lp::build(p, cells, p.scenario), env.ctm());
+  // All but the meter's floor (a metered ramp lets out at least min(r_min, arrivals) a step,
+  // which NoRM's ramps at a congested merge do not): less than 1 veh over the hour, all told.
+  double floor_veh = 0;
+  for (const RowViolation& v : at_cells) {
+    const bool floor = v.kind.rfind("ramp flow", 0) == 0 &&
+                       v.kind.find("lower bound") != std::string::npos;
+    if (!floor) ADD_FAILURE() << v.kind << " broken by " << v.total_veh;
+    floor_veh += floor ? v.total_veh : 0;
+  }
+  EXPECT_LT(floor_veh, 1.0);
+  const auto at_groups =
+      unmetered_violations(p, metering_lp::build(p, groups, p.scenario), env.ctm());
+  ASSERT_FALSE(at_groups.empty());
+  std::printf("16 s groups: %zu kinds of rows broken, the worst %s (%d steps, %.1f veh)\n",
+              at_groups.size(), at_groups.front().kind.c_str(), at_groups.front().steps,
+              at_groups.front().total_veh);
+  EXPECT_EQ(at_groups.front().kind.rfind("receiving", 0), 0u);
 }

@@ -93,7 +93,6 @@ void MpcController::act(const Env& env, span<const float> obs, span<float> actio
       }
       plan_start_ = d;
       solve_s_ += plan_.build_s + plan_.solve_s;
-      iterations_ += plan_.iterations;
       warm_solves_ += plan_.warm ? 1 : 0;
       log().debug("MPC at {:.0f} s: {} solve, {} iterations, {:.2f} s", f.time_s(),
                   plan_.warm ? "warm" : "cold", plan_.iterations, plan_.build_s + plan_.solve_s);

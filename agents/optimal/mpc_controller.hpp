@@ -40,7 +40,6 @@ class MpcController : public Controller {
   void act(const Env& env, span<const float> obs, span<float> action) override;
   int solves() const { return solves_; }
   int warm_solves() const { return warm_solves_; }
-  long iterations() const { return iterations_; }
   int failures() const { return failures_; }
   double solve_seconds() const { return solve_s_; }
 
@@ -54,7 +53,6 @@ class MpcController : public Controller {
   int per_replan_ = 1;
   MeteringBasis basis_;    // of the last solve (empty: the next one starts cold)
   int solves_ = 0, failures_ = 0, warm_solves_ = 0;
-  long iterations_ = 0;
   double solve_s_ = 0;
   bool warned_ = false;
 };

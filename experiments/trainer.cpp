@@ -236,11 +236,11 @@ bool Trainer::run(const std::atomic<bool>* stop,
       if (row.count(c)) known[c] = row[c];
     if (root) progress_->row(known);
     ++next_iteration_;
-    if (root && (next_iteration_ % exp_.train.checkpoint_every == 0 ||
-                 next_iteration_ == exp_.train.iterations || (stop && stop->load())))
-      save_checkpoint();
+    const bool checkpoint = next_iteration_ % exp_.train.checkpoint_every == 0 ||
+                            next_iteration_ == exp_.train.iterations || (stop && stop->load());
+    if (root && checkpoint) save_checkpoint();
     if (root && exp_.train.snapshot_every > 0 && next_iteration_ % exp_.train.snapshot_every == 0)
-      save_snapshot();
+      save_snapshot(checkpoint);
     if (on_iteration) on_iteration(row);
   }
   return true;
@@ -262,12 +262,14 @@ Checkpoint Trainer::state() const {
 
 void Trainer::save_checkpoint() const { state().save(run_.checkpoint()); }
 
-void Trainer::save_snapshot() const {
+void Trainer::save_snapshot(bool checkpoint_is_current) const {
   const std::string dir = run_.path + "/snapshots/" + std::to_string(next_iteration_);
   std::filesystem::create_directories(dir);
-  std::filesystem::copy_file(run_.config(), dir + "/config.yaml",
-                             std::filesystem::copy_options::overwrite_existing);
-  state().save(dir + "/checkpoint.pt");
+  const auto overwrite = std::filesystem::copy_options::overwrite_existing;
+  std::filesystem::copy_file(run_.config(), dir + "/config.yaml", overwrite);
+  // The checkpoint just written holds this iteration's state: copied, not serialised again.
+  if (checkpoint_is_current) std::filesystem::copy_file(run_.checkpoint(), dir + "/checkpoint.pt", overwrite);
+  else state().save(dir + "/checkpoint.pt");
 }
 
 void Trainer::restore(const Checkpoint& c, const std::string& origin) {

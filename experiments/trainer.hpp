@@ -45,7 +45,8 @@ class Trainer {
   bool run(const std::atomic<bool>* stop = nullptr,
            const std::function<void(const ProgressRow&)>& on_iteration = {});
   void save_checkpoint() const;
-  void save_snapshot() const;  // snapshots/<iteration>/ (train.snapshot_every)
+  // snapshots/<iteration>/ (train.snapshot_every); copies checkpoint.pt when it is current.
+  void save_snapshot(bool checkpoint_is_current) const;
 
   GaussianPolicy& policy() { return policy_; }
   const EnvSpec& spec() const { return venv_->spec(); }

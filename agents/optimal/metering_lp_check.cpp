@@ -42,7 +42,7 @@ std::vector<RowViolation> unmetered_violations(const MeteringProblem& p, const m
       in = b.bbar_k[k][g] * out;
     }
   }
-  // The congestion-penalty columns (e >= n - n_crit) at their least.
+  // Row activities A x (the congestion-penalty columns stay 0: their rows are skipped below).
   std::vector<double> act(lp.num_rows(), 0.0);
   for (std::size_t e = 0; e < lp.num_entries(); ++e)
     act[lp.entry_row[e]] += lp.entry_value[e] * x[lp.entry_col[e]];

@@ -185,6 +185,7 @@ TEST(Snapshots, EveryKIterationsARunDirectoryOfThatIteration) {
   std::vector<std::string> sets = kSmall;
   sets[0] = "train.iterations=4";
   sets.push_back("train.snapshot_every=2");
+  sets.push_back("train.checkpoint_every=3");  // snapshot 2 serialised, snapshot 4 copied
   const Experiment exp = Experiment::load(source("experiments/pendulum/trpo.yaml"), sets);
   const RunDir run = make_run_dir(fresh_dir("snapshots"), exp.name, exp.seed);
   Trainer t(exp, run, false);

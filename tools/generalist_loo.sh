@@ -7,7 +7,11 @@
 # each. Every 10 iterations a training keeps a snapshot (train.snapshot_every), each evaluated
 # there too (G over the 5 days): the zero-shot learning curve. The tables
 # (tools/generalist_table.py) go to stdout and to OUT/loo.md.
+# With --fine-tune, each generalist is then fine-tuned on its held-out corridor
+# (experiments/generalist/fine_tune.yaml, two side by side, one rank thread each) and compared
+# there with its zero-shot self (OUT/<tag>/<seed>/fine_tune/compare).
 #   tools/generalist_loo.sh [--iterations N] [--seeds "0 1"] [--out runs/loo] [--only TAG ...]
+#                           [--fine-tune]
 # Needs $LWRL_BEATS_DIR with the corpus/ folder.
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
@@ -17,29 +21,22 @@ iterations=100
 seeds="0"
 out=runs/loo
 only=()
+fine_tune=0
 while [[ $# -gt 0 ]]; do
   case "$1" in
     --iterations) iterations=$2; shift 2 ;;
     --seeds) seeds=$2; shift 2 ;;
     --out) out=$2; shift 2 ;;
     --only) only+=("$2"); shift 2 ;;
-    -h|--help) sed -n '2,9p' "$0"; exit 0 ;;
+    --fine-tune) fine_tune=1; shift ;;
+    -h|--help) sed -n '2,14p' "$0"; exit 0 ;;
     *) echo "generalist_loo: unknown argument $1" >&2; exit 2 ;;
   esac
 done
 [[ -x "$lwrl" ]] || { echo "generalist_loo: $lwrl not built (run tools/test.sh)" >&2; exit 2; }
 exp=$here/experiments/generalist/generalist.yaml
 eval_exp=$here/experiments/generalist/corridor.yaml
-# tag | scenario | extra --set for the evaluation (the corridor's own start_s)
-corridors=(
-  "i210e|i210e|"
-  "i680n|beats:corpus/ggomes__L0-planning__config__680N_+HOV+Aux_2013__680N_hov_aux_sr.xml|"
-  "i210e_2015|beats:corpus/felixmeziere__autoCalibrationProject__config__210E_joined_frmode.xml|"
-  "i15s|beats:corpus/ggomes__lp-ramp-metering__data__config__15S_vx13_d_adjointrm.xml|env.start_s=18000"
-  "i680s|beats:corpus/relteq__simx__public__examples__680S_101115_HOV_20percent.xml|"
-  "i210_134_2009|beats:corpus/relteq__beats__data__config___scenario_2009_02_12.xml|"
-  "i80e|beats:corpus/relteq__beats__util__verification__conf__I80_sirius.xml|"
-)
+mapfile -t corridors < <(grep -v '^#' "$here/tools/generalist_corridors.txt")
 selected() {
   [[ ${#only[@]} -eq 0 ]] && return 0
   local t; for t in "${only[@]}"; do [[ $t == "$1" ]] && return 0; done; return 1
@@ -90,4 +87,35 @@ for seed in $seeds; do
     fi
   done
 done
+if [[ $fine_tune == 1 ]]; then
+  ft_exp=$here/experiments/generalist/fine_tune.yaml
+  for seed in $seeds; do
+    for entry in "${corridors[@]}"; do
+      IFS='|' read -r tag scenario extra <<<"$entry"
+      selected "$tag" || continue
+      run=$out/$tag/$seed
+      [[ -f $run/fine_tune/policy.pt ]] && continue
+      # The corridor as the set of one that fine_tune.yaml trains on, with its own start_s.
+      corridor="scenario: \"$scenario\""
+      [[ $extra == env.start_s=* ]] && corridor+=", start_s: ${extra#env.start_s=}"
+      while [[ $(jobs_running) -ge 2 ]]; do sleep 5; done
+      echo "fine-tuning $run on $tag -> $run/fine_tune" >&2
+      "$lwrl" train "$ft_exp" --seed "$seed" --init "$run" --no-eval --out "$run/fine_tune" \
+        --set "env.corridors=[{$corridor}]" --set train.ranks=1 >"$out/$tag.$seed.ft.log" 2>&1 &
+    done
+  done
+  wait
+  for seed in $seeds; do
+    for entry in "${corridors[@]}"; do
+      IFS='|' read -r tag scenario extra <<<"$entry"
+      selected "$tag" || continue
+      run=$out/$tag/$seed
+      sets=(--set "env.scenario=$scenario")
+      [[ -n $extra ]] && sets+=(--set "$extra")
+      "$lwrl" compare "$eval_exp" "${sets[@]}" --run "G=$run" --run "FT=$run/fine_tune" --no-optimal \
+        --out "$run/fine_tune/compare" >"$run/fine_tune/compare.log" 2>&1 || {
+        echo "generalist_loo: the fine-tuned evaluation on $tag failed, see $run/fine_tune/compare.log" >&2; exit 1; }
+    done
+  done
+fi
 "$py" "$here/tools/generalist_table.py" "$out" | tee "$out/loo.md"

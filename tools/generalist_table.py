@@ -11,7 +11,13 @@ Then the zero-shot learning curves, from OUT/<corridor>/<seed>/curve/compare.csv
 the snapshot after k iterations): the share of ALINEA's gain per snapshot, mean over the seeds
 that have one.
 
+With OUT/<corridor>/<seed>/fine_tune/compare/compare.csv (generalist_loo.sh --fine-tune; rows G
+and FT, the generalist fine-tuned there), a third table of the same columns for G and FT.
+With --eval DIR, the table of one generalist on every corridor, DIR/<corridor>/compare.csv
+(tools/generalist_eval.sh; rows G and G_floor).
+
     tools/generalist_table.py runs/loo
+    tools/generalist_table.py --eval runs/generalist_eval
 """
 import csv
 import statistics
@@ -33,20 +39,17 @@ def mean_sd(values, digits):
     return f"{m:.{digits}f} +- {statistics.stdev(values):.{digits}f}"
 
 
-def main(argv):
-    if len(argv) != 2:
-        print(__doc__.strip().splitlines()[-1].strip(), file=sys.stderr)
-        return 2
-    out = Path(argv[1])
-    labels = ("G", "G_floor")
-    print("| held-out corridor | NoRM veh.h | ALINEA dVHT | G dVHT | G_floor dVHT | share of ALINEA's "
-          "gain, G / G_floor | queue veh.h, ALINEA / G / G_floor | longest ramp queue (veh), "
-          "ALINEA / G / G_floor | no harm, G / G_floor |")
-    print("|---|---|---|---|---|---|---|---|---|")
-    for corridor in sorted(p for p in out.iterdir() if p.is_dir()):
-        runs = sorted(corridor.glob("*/zero_shot/compare.csv"))
-        if not runs:
-            continue
+def print_table(first, paths_by_corridor, labels):
+    """One Markdown row per corridor: the paired VHT change of ALINEA and of each label against
+    NoRM (mean +- sd over the seeds' 5-day means), each label's share of ALINEA's gain, the
+    queue hours and longest ramp queue of ALINEA and each label, and whether each label does no
+    harm (at most NoRM + 0.5 % on every seed)."""
+    names = " / ".join(labels)
+    print(f"| {first} | NoRM veh.h | ALINEA dVHT | " + " | ".join(f"{k} dVHT" for k in labels) +
+          f" | share of ALINEA's gain, {names} | queue veh.h, ALINEA / {names} | longest ramp "
+          f"queue (veh), ALINEA / {names} | no harm, {names} |")
+    print("|---|---|---|" + "---|" * len(labels) + "---|---|---|---|")
+    for corridor, runs in paths_by_corridor:
         norm, alinea, qa, ma = [], [], [], []
         g = {k: [] for k in labels}
         share = {k: [] for k in labels}
@@ -55,7 +58,7 @@ def main(argv):
         for path in runs:
             r = rows_of(path)
             if not {"NoRM", "ALINEA", *labels} <= r.keys():
-                raise SystemExit(f"{path}: expected the rows NoRM, ALINEA, G and G_floor")
+                raise SystemExit(f"{path}: expected the rows NoRM, ALINEA, {', '.join(labels)}")
             norm.append(float(r["NoRM"]["vht_mean"]))
             alinea.append(float(r["ALINEA"]["vht_change_paired_mean"]))
             qa.append(float(r["ALINEA"]["queue_vht_mean"]))
@@ -68,13 +71,41 @@ def main(argv):
                 m[k].append(float(r[k].get("max_queue_veh_mean", "nan")))
         shares = " / ".join(mean_sd(share[k], 0) + (" %" if share[k] else "") for k in labels)
         harm = " / ".join("yes" if all(x <= 0.5 for x in g[k]) else "no" for k in labels)
-        print(f"| {corridor.name} ({len(runs)} seed{'s' if len(runs) > 1 else ''}) | "
-              f"{statistics.mean(norm):.0f} | {mean_sd(alinea, 2)} % | {mean_sd(g['G'], 2)} % | "
-              f"{mean_sd(g['G_floor'], 2)} % | {shares} | "
-              f"{statistics.mean(qa):.0f} / {statistics.mean(q['G']):.0f} / "
-              f"{statistics.mean(q['G_floor']):.0f} | {statistics.mean(ma):.0f} / "
-              f"{statistics.mean(m['G']):.0f} / {statistics.mean(m['G_floor']):.0f} | {harm} |")
+        seeds = f" ({len(runs)} seed{'s' if len(runs) > 1 else ''})" if first != "corridor" else ""
+        print(f"| {corridor}{seeds} | {statistics.mean(norm):.0f} | {mean_sd(alinea, 2)} % | " +
+              " | ".join(f"{mean_sd(g[k], 2)} %" for k in labels) + f" | {shares} | "
+              f"{statistics.mean(qa):.0f} / " + " / ".join(f"{statistics.mean(q[k]):.0f}" for k in labels) +
+              f" | {statistics.mean(ma):.0f} / " + " / ".join(f"{statistics.mean(m[k]):.0f}" for k in labels) +
+              f" | {harm} |")
+
+
+def by_corridor(out, pattern):
+    found = []
+    for corridor in sorted(p for p in out.iterdir() if p.is_dir()):
+        runs = sorted(corridor.glob(pattern))
+        if runs:
+            found.append((corridor.name, runs))
+    return found
+
+
+def main(argv):
+    if len(argv) == 3 and argv[1] == "--eval":
+        # One generalist on every corridor: DIR/<corridor>/compare.csv (tools/generalist_eval.sh).
+        print_table("corridor", by_corridor(Path(argv[2]), "compare.csv"), ("G", "G_floor"))
+        return 0
+    if len(argv) != 2:
+        print(__doc__.strip().splitlines()[-2].strip(), file=sys.stderr)
+        return 2
+    out = Path(argv[1])
+    print_table("held-out corridor", by_corridor(out, "*/zero_shot/compare.csv"), ("G", "G_floor"))
     print_curves(out)
+    tuned = by_corridor(out, "*/fine_tune/compare/compare.csv")
+    if tuned:
+        print()
+        print("Fine-tuned on the held-out corridor (FT, experiments/generalist/fine_tune.yaml) "
+              "beside the zero-shot generalist (G)")
+        print()
+        print_table("held-out corridor", tuned, ("G", "FT"))
     return 0
 
 

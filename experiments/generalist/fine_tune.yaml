@@ -2,19 +2,22 @@
 #   tools/run.sh experiments/generalist/fine_tune.yaml --set 'env.corridors=[{scenario: FILE.xml}]'
 # The corridor is a set of one (the generalist's observation and residual control on ALINEA);
 # every ramp gets its own head, started from the generalist's shared head and tied to it by
-# Mutual Weight Regularization (paper, "Mutual Weight Regularization"). Evaluate on the plain
-# corridor: lwrl compare experiments/generalist/corridor.yaml --set env.scenario=FILE.xml
-#   --run G=models/generalist --run FT=runs/generalist_fine_tune/0
+# Mutual Weight Regularization (paper, "Mutual Weight Regularization"). As the per-corridor
+# recipes, it trains on the corridor's deterministic day and takes ten epochs of PPO a batch;
+# the gate is off, so that the policy may also meter a ramp that ALINEA leaves open (ahead of
+# congestion downstream). Evaluate on the plain corridor's noisy days:
+#   lwrl compare experiments/generalist/corridor.yaml --set env.scenario=FILE.xml
+#     --run G=models/generalist --run FT=runs/generalist_fine_tune/0
 name: generalist_fine_tune
 seed: 0
 env:
   type: corridors
   corridors: [{scenario: i210e}]
-  demand_noise: 0.02
+  demand_noise: 0.0           # the deterministic day
   reward: outflow_minus_vht
   control: residual
   residual_vph: 900           # u = +-1: ALINEA's rate +- 900 veh/h
-  gate: true
+  gate: false                 # every metered ramp is the policy's, also where ALINEA is open
 policy:
   network: conv
   channels: [16, 16, 8]
@@ -32,10 +35,9 @@ algo:
   name: ppo_clip
   discount: 0.99
   gae_lambda: 0.95
-  learning_rate: 0.0003
-  target_kl: 0.02
-  epochs: 5
-  minibatches: 16
+  learning_rate: 0.0012       # as experiments/i210e/mwr.yaml
+  epochs: 10
+  minibatches: 32
   clip_range: 0.2
   ratio: per_action
 train:

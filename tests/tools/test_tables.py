@@ -136,6 +136,28 @@ class GeneralistTable(unittest.TestCase):
         self.assertIn("| x (2 seeds) | 1000 | -4.00 +- 0.00 % | -4.00 +- 2.83 % | "
                       "-3.50 +- 0.71 % | 100 +- 71 % / 88 +- 18 % |", out)
         self.assertEqual(lines[-1], "| x | 25 % (1) | 125 % (1) |")
+        self.assertNotIn("Fine-tuned", out)
+
+    def test_fine_tuned_table(self):
+        base = [("NoRM", 1000, 0.0, 10, 5), ("ALINEA", 960, -4.0, 20, 8)]
+        # seed 0 only: G -2 % (50 %), FT -6 % (150 %), FT's queues 40 veh.h, longest 12 veh
+        self.write(os.path.join(self.dir.name, "x", "0", "fine_tune", "compare", "compare.csv"),
+                   base + [("G", 980, -2.0, 30, 9), ("FT", 940, -6.0, 40, 12)])
+        rc, out, err = run("generalist_table.py", self.dir.name)
+        self.assertEqual(rc, 0, err)
+        tuned = out[out.index("Fine-tuned"):]
+        self.assertIn("| x (1 seed) | 1000 | -4.00 % | -2.00 % | -6.00 % | 50 % / 150 % | "
+                      "20 / 30 / 40 | 8 / 9 / 12 | yes / yes |", tuned)
+
+    def test_one_generalist_on_every_corridor(self):
+        # --eval DIR: DIR/<corridor>/compare.csv; G +1 % against NoRM is harm (> 0.5 %)
+        self.write(os.path.join(self.dir.name, "ev", "y", "compare.csv"),
+                   [("NoRM", 500, 0.0, 1, 2), ("ALINEA", 490, -2.0, 3, 4),
+                    ("G", 505, 1.0, 5, 6), ("G_floor", 485, -3.0, 7, 8)])
+        rc, out, err = run("generalist_table.py", "--eval", os.path.join(self.dir.name, "ev"))
+        self.assertEqual(rc, 0, err)
+        self.assertIn("| y | 500 | -2.00 % | 1.00 % | -3.00 % | -50 % / 150 % | 3 / 5 / 7 | "
+                      "4 / 6 / 8 | no / yes |", out)
 
 
 if __name__ == "__main__":

@@ -8,11 +8,16 @@ env:
   reward: outflow_minus_vht
   vht_weight: 1
   demand_noise: 0.02
+  exclude:
+    []
   corridors:
     - scenario: i210e
       scenario_base_dir: .
       mainline_start: ""
       mainline_end: ""
+      hov_lanes: lane_group
+      regrid: uniform
+      cell_length_m: 200
       start_s: 43200
       duration_s: 14400
       decision_dt_s: 32
@@ -24,6 +29,9 @@ env:
       scenario_base_dir: .
       mainline_start: ""
       mainline_end: ""
+      hov_lanes: lane_group
+      regrid: uniform
+      cell_length_m: 200
       start_s: 43200
       duration_s: 14400
       decision_dt_s: 32
@@ -35,6 +43,9 @@ env:
       scenario_base_dir: .
       mainline_start: ""
       mainline_end: ""
+      hov_lanes: lane_group
+      regrid: uniform
+      cell_length_m: 200
       start_s: 43200
       duration_s: 14400
       decision_dt_s: 32
@@ -46,6 +57,9 @@ env:
       scenario_base_dir: .
       mainline_start: ""
       mainline_end: ""
+      hov_lanes: lane_group
+      regrid: uniform
+      cell_length_m: 200
       start_s: 18000
       duration_s: 14400
       decision_dt_s: 32
@@ -57,6 +71,9 @@ env:
       scenario_base_dir: .
       mainline_start: ""
       mainline_end: ""
+      hov_lanes: lane_group
+      regrid: uniform
+      cell_length_m: 200
       start_s: 43200
       duration_s: 14400
       decision_dt_s: 32
@@ -68,6 +85,9 @@ env:
       scenario_base_dir: .
       mainline_start: ""
       mainline_end: ""
+      hov_lanes: lane_group
+      regrid: uniform
+      cell_length_m: 200
       start_s: 43200
       duration_s: 14400
       decision_dt_s: 32
@@ -79,6 +99,9 @@ env:
       scenario_base_dir: .
       mainline_start: ""
       mainline_end: ""
+      hov_lanes: lane_group
+      regrid: uniform
+      cell_length_m: 200
       start_s: 43200
       duration_s: 14400
       decision_dt_s: 32
@@ -89,8 +112,6 @@ env:
   generated:
     count: 16
     first_seed: 1000
-  exclude:
-    []
   demand_scale:
     - 0.80000000000000004
     - 1.1499999999999999
@@ -170,6 +191,7 @@ train:
   init: ""
   checkpoint_every: 1
   eval_every: 5
+  snapshot_every: 0
   log_timings: true
 eval:
   episodes: 2

@@ -1,0 +1,37 @@
+#!/usr/bin/env bash
+# One generalist on every corridor of experiments/generalist/generalist.yaml
+# (tools/generalist_corridors.txt): NoRM, ALINEA, the generalist as trained (G) and with its
+# rate never below ALINEA's (G_floor, RUN/floor) over the 5 noisy days of
+# experiments/generalist/corridor.yaml. The table (tools/generalist_table.py --eval) goes to
+# stdout and to OUT/table.md. The shipped generalist was trained on all of these corridors: the
+# table is in-sample; the leave-one-out table (tools/generalist_loo.sh) is the zero-shot one.
+#   tools/generalist_eval.sh [RUN (default models/generalist)] [--out runs/generalist_eval]
+# Needs $LWRL_BEATS_DIR with the corpus/ folder.
+set -euo pipefail
+here=$(cd "$(dirname "$0")/.." && pwd)
+lwrl=${LWRL_CLI:-$here/build/tools/lwrl/lwrl}
+py=${PYTHON:-/usr/bin/python3}
+run=models/generalist
+out=runs/generalist_eval
+while [[ $# -gt 0 ]]; do
+  case "$1" in
+    --out) out=$2; shift 2 ;;
+    -h|--help) sed -n '2,9p' "$0"; exit 0 ;;
+    -*) echo "generalist_eval: unknown option $1" >&2; exit 2 ;;
+    *) run=$1; shift ;;
+  esac
+done
+[[ -x "$lwrl" ]] || { echo "generalist_eval: $lwrl not built (run tools/test.sh)" >&2; exit 2; }
+[[ -f $run/config.yaml && -d $run/floor ]] || {
+  echo "generalist_eval: $run is not a generalist run directory with its floor/ (config.yaml, floor/config.yaml)" >&2; exit 2; }
+mapfile -t corridors < <(grep -v '^#' "$here/tools/generalist_corridors.txt")
+mkdir -p "$out"
+for entry in "${corridors[@]}"; do
+  IFS='|' read -r tag scenario extra <<<"$entry"
+  sets=(--set "env.scenario=$scenario")
+  [[ -n $extra ]] && sets+=(--set "$extra")
+  "$lwrl" compare "$here/experiments/generalist/corridor.yaml" "${sets[@]}" --run "G=$run" \
+    --run "G_floor=$run/floor" --no-optimal --out "$out/$tag" >"$out/$tag.log" 2>&1 || {
+    echo "generalist_eval: the evaluation on $tag failed, see $out/$tag.log" >&2; exit 1; }
+done
+"$py" "$here/tools/generalist_table.py" --eval "$out" | tee "$out/table.md"

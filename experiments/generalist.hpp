@@ -31,7 +31,9 @@ std::unique_ptr<Controller> corridor_set_controller(const std::string& run_dir, 
 
 // Starts `policy` (built for its own env's spec and config) from the run's weights: the
 // encoder, every head from the run's shared head (MWR: W_j = W_0 = it) and the per-feature
-// observation statistics (agents/policies/transfer.hpp).
-void init_policy_from_run(GaussianPolicy& policy, const std::string& run_dir);
+// observation statistics (agents/policies/transfer.hpp). reset_log_std: the log-std restarts
+// at the policy's init_log_std instead (bias at it, state-dependent weights at zero).
+void init_policy_from_run(GaussianPolicy& policy, const std::string& run_dir,
+                          bool reset_log_std = false);
 
 }  // namespace lwrl

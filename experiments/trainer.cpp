@@ -68,7 +68,7 @@ Trainer::Trainer(const Experiment& exp, RunDir run, bool resume, dist::Communica
     policy_ = GaussianPolicy(exp.policy, spec);
     baseline_ = make_baseline(exp.baseline, spec);
     const bool resuming = resume && std::filesystem::exists(run_.checkpoint());
-    if (!exp.train.init.empty() && !resuming) init_policy_from_run(policy_, exp.train.init);
+    if (!exp.train.init.empty() && !resuming) init_policy_from_run(policy_, exp.train.init, exp.train.init_reset_log_std);
     algo_ = make_algorithm(exp.algo, policy_);
   }
   sampler_ = std::make_unique<Sampler>(*venv_, exp.steps_per_env(spec.horizon), first_slot_,

@@ -43,79 +43,75 @@ selected() {
 }
 mkdir -p "$out"
 jobs_running() { jobs -rp | wc -l; }
-for seed in $seeds; do
-  for entry in "${corridors[@]}"; do
-    IFS='|' read -r tag scenario _ <<<"$entry"
-    selected "$tag" || continue
-    run=$out/$tag/$seed
-    [[ -f $run/policy.pt ]] && continue  # trained before
-    while [[ $(jobs_running) -ge 2 ]]; do sleep 5; done
-    echo "training without $tag (seed $seed) -> $run" >&2
-    "$lwrl" train "$exp" --seed "$seed" --no-eval --out "$run" \
-      --set "env.exclude=[\"$scenario\"]" --set train.iterations="$iterations" \
-      --set train.ranks=1 --set train.snapshot_every=10 >"$out/$tag.$seed.log" 2>&1 &
+wait_for_a_core() { while [[ $(jobs_running) -ge 2 ]]; do sleep 5; done; }
+# each STEP: STEP TAG SCENARIO EXTRA RUN SEED for every seed and selected corridor.
+each() {
+  local seed entry tag scenario extra
+  for seed in $seeds; do
+    for entry in "${corridors[@]}"; do
+      IFS='|' read -r tag scenario extra <<<"$entry"
+      selected "$tag" || continue
+      "$1" "$tag" "$scenario" "$extra" "$out/$tag/$seed" "$seed"
+    done
   done
-done
+}
+compare_on() {  # TAG SCENARIO EXTRA OUT [--run ...]: lwrl compare on the corridor TAG
+  local tag=$1 scenario=$2 extra=$3 to=$4; shift 4
+  local sets=(--set "env.scenario=$scenario")
+  [[ -n $extra ]] && sets+=(--set "$extra")
+  "$lwrl" compare "$eval_exp" "${sets[@]}" "$@" --no-optimal --out "$to" >"$to.log" 2>&1 || {
+    echo "generalist_loo: the evaluation on $tag failed, see $to.log" >&2; exit 1; }
+}
+train_without() {
+  local tag=$1 scenario=$2 run=$4 seed=$5
+  [[ -f $run/policy.pt ]] && return 0  # trained before
+  wait_for_a_core
+  echo "training without $tag (seed $seed) -> $run" >&2
+  "$lwrl" train "$exp" --seed "$seed" --no-eval --out "$run" \
+    --set "env.exclude=[\"$scenario\"]" --set train.iterations="$iterations" \
+    --set train.ranks=1 --set train.snapshot_every=10 >"$out/$tag.$seed.log" 2>&1 &
+}
+zero_shot() {
+  local tag=$1 scenario=$2 extra=$3 run=$4
+  # The same policy deployed with its rate never below ALINEA's (env.floor_at_expert): a run
+  # directory that shares the checkpoint.
+  mkdir -p "$run/floor"
+  if grep -q '^  floor_at_expert:' "$run/config.yaml"; then
+    sed 's/^  floor_at_expert: .*/  floor_at_expert: true/' "$run/config.yaml" >"$run/floor/config.yaml"
+  else
+    sed 's/^  type: corridors$/  type: corridors\n  floor_at_expert: true/' "$run/config.yaml" >"$run/floor/config.yaml"
+  fi
+  ln -sf ../checkpoint.pt "$run/floor/checkpoint.pt"
+  compare_on "$tag" "$scenario" "$extra" "$run/zero_shot" --run "G=$run" --run "G_floor=$run/floor"
+  # The learning curve on the held-out corridor: every snapshot, zero-shot (runs trained
+  # before snapshots existed have none).
+  if [[ -d $run/snapshots && ! -f $run/curve/compare.csv ]]; then
+    local curve=() snap
+    for snap in $(ls "$run/snapshots" | sort -n); do curve+=(--run "G_$snap=$run/snapshots/$snap"); done
+    compare_on "$tag" "$scenario" "$extra" "$run/curve" "${curve[@]}"
+  fi
+}
+fine_tune_on() {
+  local tag=$1 scenario=$2 extra=$3 run=$4 seed=$5
+  [[ -f $run/fine_tune/policy.pt ]] && return 0
+  # The corridor as the set of one that fine_tune.yaml trains on, with its own start_s.
+  local corridor="scenario: \"$scenario\""
+  [[ $extra == env.start_s=* ]] && corridor+=", start_s: ${extra#env.start_s=}"
+  wait_for_a_core
+  echo "fine-tuning $run on $tag -> $run/fine_tune" >&2
+  "$lwrl" train "$here/experiments/generalist/fine_tune.yaml" --seed "$seed" --init "$run" \
+    --no-eval --out "$run/fine_tune" --set "env.corridors=[{$corridor}]" --set train.ranks=1 \
+    >"$out/$tag.$seed.ft.log" 2>&1 &
+}
+fine_tuned() {
+  compare_on "$1" "$2" "$3" "$4/fine_tune/compare" --run "G=$4" --run "FT=$4/fine_tune"
+}
+each train_without
 wait
-for seed in $seeds; do
-  for entry in "${corridors[@]}"; do
-    IFS='|' read -r tag scenario extra <<<"$entry"
-    selected "$tag" || continue
-    run=$out/$tag/$seed
-    # The same policy deployed with its rate never below ALINEA's (env.floor_at_expert): a run
-    # directory that shares the checkpoint.
-    mkdir -p "$run/floor"
-    if grep -q '^  floor_at_expert:' "$run/config.yaml"; then
-      sed 's/^  floor_at_expert: .*/  floor_at_expert: true/' "$run/config.yaml" >"$run/floor/config.yaml"
-    else
-      sed 's/^  type: corridors$/  type: corridors\n  floor_at_expert: true/' "$run/config.yaml" >"$run/floor/config.yaml"
-    fi
-    ln -sf ../checkpoint.pt "$run/floor/checkpoint.pt"
-    sets=(--set "env.scenario=$scenario")
-    [[ -n $extra ]] && sets+=(--set "$extra")
-    "$lwrl" compare "$eval_exp" "${sets[@]}" --run "G=$run" --run "G_floor=$run/floor" --no-optimal \
-      --out "$run/zero_shot" >"$run/zero_shot.log" 2>&1 || {
-      echo "generalist_loo: the evaluation on $tag failed, see $run/zero_shot.log" >&2; exit 1; }
-    # The learning curve on the held-out corridor: every snapshot, zero-shot (runs trained
-    # before snapshots existed have none).
-    if [[ -d $run/snapshots && ! -f $run/curve/compare.csv ]]; then
-      curve=()
-      for snap in $(ls "$run/snapshots" | sort -n); do curve+=(--run "G_$snap=$run/snapshots/$snap"); done
-      "$lwrl" compare "$eval_exp" "${sets[@]}" "${curve[@]}" --no-optimal --out "$run/curve" \
-        >"$run/curve.log" 2>&1 || {
-        echo "generalist_loo: the curve on $tag failed, see $run/curve.log" >&2; exit 1; }
-    fi
-  done
-done
+each zero_shot
 if [[ $fine_tune == 1 ]]; then
-  ft_exp=$here/experiments/generalist/fine_tune.yaml
-  for seed in $seeds; do
-    for entry in "${corridors[@]}"; do
-      IFS='|' read -r tag scenario extra <<<"$entry"
-      selected "$tag" || continue
-      run=$out/$tag/$seed
-      [[ -f $run/fine_tune/policy.pt ]] && continue
-      # The corridor as the set of one that fine_tune.yaml trains on, with its own start_s.
-      corridor="scenario: \"$scenario\""
-      [[ $extra == env.start_s=* ]] && corridor+=", start_s: ${extra#env.start_s=}"
-      while [[ $(jobs_running) -ge 2 ]]; do sleep 5; done
-      echo "fine-tuning $run on $tag -> $run/fine_tune" >&2
-      "$lwrl" train "$ft_exp" --seed "$seed" --init "$run" --no-eval --out "$run/fine_tune" \
-        --set "env.corridors=[{$corridor}]" --set train.ranks=1 >"$out/$tag.$seed.ft.log" 2>&1 &
-    done
-  done
+  each fine_tune_on
   wait
-  for seed in $seeds; do
-    for entry in "${corridors[@]}"; do
-      IFS='|' read -r tag scenario extra <<<"$entry"
-      selected "$tag" || continue
-      run=$out/$tag/$seed
-      sets=(--set "env.scenario=$scenario")
-      [[ -n $extra ]] && sets+=(--set "$extra")
-      "$lwrl" compare "$eval_exp" "${sets[@]}" --run "G=$run" --run "FT=$run/fine_tune" --no-optimal \
-        --out "$run/fine_tune/compare" >"$run/fine_tune/compare.log" 2>&1 || {
-        echo "generalist_loo: the fine-tuned evaluation on $tag failed, see $run/fine_tune/compare.log" >&2; exit 1; }
-    done
-  done
+  each fine_tuned
 fi
 "$py" "$here/tools/generalist_table.py" "$out" | tee "$out/loo.md"

@@ -42,7 +42,7 @@ algo:
   ratio: per_action
 train:
   init: ../../models/generalist   # from this file's folder
-  iterations: 60
+  iterations: 55              # within tools/run.sh's budget on I-680 N, the largest (docs/generalist.md)
   batch_size: 3600
   num_envs: 8
   env_threads: 1

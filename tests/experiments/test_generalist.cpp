@@ -192,6 +192,24 @@ TEST(CorridorSetRun, InitStartsEveryMwrHeadFromTheSharedHead) {
   EXPECT_EQ(t.policy()->obs_stats().mean(), source.policy->obs_stats().mean());
   // Fresh weights would differ: the init is what made them equal.
   EXPECT_FLOAT_EQ(t.policy()->regularizer().item<float>(), 0.f);
+  // The run's exploration comes with it ...
+  EXPECT_TRUE(torch::equal(h.log_std_bias, s.log_std_bias.expand_as(h.log_std_bias)));
+  EXPECT_TRUE(torch::equal(h.log_std_weight[0], s.log_std_weight[0]));
+
+  // ... unless train.init_reset_log_std restarts it at policy.init_log_std: every head's
+  // log-std is then that constant, whatever the state, and the means are still the run's.
+  const Experiment reset_exp =
+      Experiment::load(dir + "/tune.yaml", {"policy.heads=mwr", "train.init=" + run, "name=reset",
+                                            "train.init_reset_log_std=true",
+                                            "policy.init_log_std=-0.7"});
+  Trainer r(reset_exp, make_run_dir(dir + "/reset", reset_exp.name, reset_exp.seed), false);
+  RampHeadsImpl& rh = *r.policy()->heads;
+  EXPECT_TRUE(torch::equal(rh.mean_weight[0], s.mean_weight[0]));
+  EXPECT_TRUE(torch::equal(rh.log_std_bias, torch::full_like(rh.log_std_bias, -0.7)));
+  EXPECT_TRUE(torch::equal(rh.ref_log_std_bias, torch::full_like(rh.ref_log_std_bias, -0.7)));
+  EXPECT_EQ(rh.log_std_weight.abs().max().item<float>(), 0.f);
+  EXPECT_EQ(rh.ref_log_std_weight.abs().max().item<float>(), 0.f);
+  EXPECT_FALSE(torch::equal(s.log_std_bias[0], torch::full_like(s.log_std_bias[0], -0.7)));
   fs::remove_all(dir);
 }
 

@@ -35,6 +35,8 @@ TrainConfig TrainConfig::read(const Config& c) {
   }
   t.init = c.get<std::string>("init", t.init);
   t.init_reset_log_std = c.get("init_reset_log_std", t.init_reset_log_std);
+  if (t.init_reset_log_std && t.init.empty())
+    c.fail("init_reset_log_std", "true needs train.init (the run whose policy is fine-tuned)");
   t.checkpoint_every = c.get("checkpoint_every", t.checkpoint_every, at_least(1));
   t.eval_every = c.get("eval_every", t.eval_every, at_least(0));
   t.snapshot_every = c.get("snapshot_every", t.snapshot_every, at_least(0));

@@ -29,9 +29,9 @@ struct TrainConfig {
   // experiments/generalist.hpp); empty: fresh weights. A relative path is taken from the
   // experiment file's folder (lwrl train --init makes it absolute first).
   std::string init;
-  // With init: true restarts the policy's exploration at policy.init_log_std (the log-std's
-  // bias at it, its state-dependent weights at zero) instead of the run's, which its training
-  // has narrowed.
+  // Only with init: true restarts the policy's exploration at policy.init_log_std (the
+  // log-std's bias at it, its state-dependent weights at zero) instead of keeping the run's,
+  // which its training has narrowed.
   bool init_reset_log_std = false;
   int checkpoint_every = 1; // iterations between checkpoints
   // Every snapshot_every iterations (0: never), a copy of the run as it is then:

@@ -68,7 +68,8 @@ Trainer::Trainer(const Experiment& exp, RunDir run, bool resume, dist::Communica
     policy_ = GaussianPolicy(exp.policy, spec);
     baseline_ = make_baseline(exp.baseline, spec);
     const bool resuming = resume && std::filesystem::exists(run_.checkpoint());
-    if (!exp.train.init.empty() && !resuming) init_policy_from_run(policy_, exp.train.init, exp.train.init_reset_log_std);
+    if (!exp.train.init.empty() && !resuming)
+      init_policy_from_run(policy_, exp.train.init, exp.train.init_reset_log_std);
     algo_ = make_algorithm(exp.algo, policy_);
   }
   sampler_ = std::make_unique<Sampler>(*venv_, exp.steps_per_env(spec.horizon), first_slot_,
@@ -268,8 +269,10 @@ void Trainer::save_snapshot(bool checkpoint_is_current) const {
   const auto overwrite = std::filesystem::copy_options::overwrite_existing;
   std::filesystem::copy_file(run_.config(), dir + "/config.yaml", overwrite);
   // The checkpoint just written holds this iteration's state: copied, not serialised again.
-  if (checkpoint_is_current) std::filesystem::copy_file(run_.checkpoint(), dir + "/checkpoint.pt", overwrite);
-  else state().save(dir + "/checkpoint.pt");
+  if (checkpoint_is_current)
+    std::filesystem::copy_file(run_.checkpoint(), dir + "/checkpoint.pt", overwrite);
+  else
+    state().save(dir + "/checkpoint.pt");
 }
 
 void Trainer::restore(const Checkpoint& c, const std::string& origin) {

@@ -17,6 +17,7 @@
 // can have arrived, densities by jam), so that the solver never meets an unbounded column.
 #include <algorithm>
 #include <cmath>
+#include <string>
 #include <vector>
 
 #include "agents/optimal/metering_lp_detail.hpp"
@@ -194,6 +195,11 @@ BuiltLp build(const MeteringProblem& p, const MeteringLpOptions& o, const Scenar
     std::vector<double>& alpha = alpha_k[k];
     alpha.assign(NG, 0.0);
     std::vector<double> theta(J, 0.0);
+    // What each row of a step's block is, by its place in the block (the same in every block:
+    // step 0 skips the rows it lacks), for diagnostics (metering_lp_check.hpp).
+    auto row_kind = [&](std::string what) {
+      if (k == 0) b.row_kind.push_back(std::move(what));
+    };
     for (std::size_t g = 0; g < NG; ++g) {
       const double tau_a = tau(G[g].first_cell, G[g].last_cell);
       alpha[g] = std::min(1.0, tau_a > 0 ? h / tau_a : 1.0);
@@ -223,9 +229,13 @@ BuiltLp build(const MeteringProblem& p, const MeteringLpOptions& o, const Scenar
       r[j] = lp.add_col(lo, hi, reward);
       lp.add_row(-inf, d_j, {{r[j], 1}, {q[k][j], -1}});                  // r <= q + d
       lp.add_row(d_j, d_j, {{q[k + 1][j], 1}, {q[k][j], -1}, {r[j], 1}});  // queue balance
+      row_kind("ramp r <= q + d (ramp " + std::to_string(j) + ")");
+      row_kind("queue balance (ramp " + std::to_string(j) + ")");
     }
     lp.add_row(-inf, d_up[k], {{fu, 1}, {Q[k], -1}});
     lp.add_row(d_up[k], d_up[k], {{Q[k + 1], 1}, {Q[k], -1}, {fu, 1}});
+    row_kind("upstream fu <= Q + d");
+    row_kind("upstream balance");
     for (std::size_t g = 0; g < NG; ++g) {
       // Inflow terms of group g: the upstream flow (after the diverge) and its on-ramps.
       auto add_inflow = [&](double sign) {
@@ -234,12 +244,15 @@ BuiltLp build(const MeteringProblem& p, const MeteringLpOptions& o, const Scenar
         for (std::size_t j = 0; j < J; ++j)
           if (group_of[s.on_ramps[j].cell] == static_cast<int>(g)) lp.add_term(r[j], sign);
       };
+      const std::string in_g = " g" + std::to_string(g);
       lp.add_row_begin(0, 0);  // conservation
+      row_kind("conservation" + in_g);
       lp.add_term(n[k + 1][g], 1);
       lp.add_term(n[k][g], -1);
       lp.add_term(f[g], 1);
       add_inflow(-1);
       lp.add_row_begin(-inf, 0);  // sending
+      row_kind("sending" + in_g);
       lp.add_term(f[g], 1);
       lp.add_term(n[k][g], -alpha[g]);
       for (std::size_t j = 0; j < J; ++j)
@@ -263,6 +276,10 @@ BuiltLp build(const MeteringProblem& p, const MeteringLpOptions& o, const Scenar
               lp.add_term(r[j], through(cj, seg.first_cell));
           }
         };
+        const std::string cells = in_g + " cells " + std::to_string(seg.first_cell) + "-" +
+                                  std::to_string(seg.last_cell);
+        row_kind("receiving" + cells);
+        row_kind("capacity" + cells);
         RowRef& recv = seg_recv_k[k][sg];
         recv.hi = seg.w_frac * G[g].jam_veh;
         recv.first = lp.num_entries();
@@ -277,6 +294,7 @@ BuiltLp build(const MeteringProblem& p, const MeteringLpOptions& o, const Scenar
         add_segment_inflow();
         row.end = lp.num_entries();
       }
+      if (o.congestion_penalty > 0) row_kind("congestion penalty" + in_g);
       if (k > 0 && o.congestion_penalty > 0) {  // e >= n - n_crit
         const int e = lp.add_col(0, std::max(0.0, G[g].jam_veh - G[g].critical_veh),
                                  o.congestion_penalty);

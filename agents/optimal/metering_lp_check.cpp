@@ -46,55 +46,29 @@ std::vector<RowViolation> unmetered_violations(const MeteringProblem& p, const m
   std::vector<double> act(lp.num_rows(), 0.0);
   for (std::size_t e = 0; e < lp.num_entries(); ++e)
     act[lp.entry_row[e]] += lp.entry_value[e] * x[lp.entry_col[e]];
-  // Row kinds from their place in the step's block (metering_lp_build.cpp's order).
-  std::vector<std::string> kind_of_ord;
-  for (std::size_t j = 0; j < J; ++j) {
-    kind_of_ord.push_back("ramp r <= q + d (ramp " + std::to_string(j) + ")");
-    kind_of_ord.push_back("queue balance (ramp " + std::to_string(j) + ")");
-  }
-  kind_of_ord.push_back("upstream fu <= Q + d");
-  kind_of_ord.push_back("upstream balance");
-  for (std::size_t g = 0; g < NG; ++g) {
-    kind_of_ord.push_back("conservation g" + std::to_string(g));
-    kind_of_ord.push_back("sending g" + std::to_string(g));
-    for (std::size_t sg = 0; sg < b.segments.size(); ++sg)
-      if (b.segments[sg].group == static_cast<int>(g)) {
-        const std::string at = " g" + std::to_string(g) + " cells " +
-                               std::to_string(b.segments[sg].first_cell) + "-" +
-                               std::to_string(b.segments[sg].last_cell);
-        kind_of_ord.push_back("receiving" + at);
-        kind_of_ord.push_back("capacity" + at);
-      }
-    kind_of_ord.push_back("congestion penalty g" + std::to_string(g));
-  }
   std::map<std::string, RowViolation> by_kind;
-  for (std::size_t r = 0; r < lp.num_rows(); ++r) {
-    const std::size_t ord = static_cast<std::size_t>(lp.row_key[r] & 0xffffffffLL);
-    const std::string kind = ord < kind_of_ord.size() ? kind_of_ord[ord] : "?";
-    if (kind.rfind("congestion", 0) == 0 || kind.rfind("conservation", 0) == 0) continue;
-    const double v = std::max(lp.row_lo[r] - act[r], act[r] - lp.row_hi[r]);
-    if (!(v > 1e-6)) continue;
-    RowViolation& w = by_kind[kind];
-    w.total_veh += v;
-    ++w.steps;
-    if (v > w.max_veh) {
-      w.max_veh = v;
-      w.step = static_cast<int>((lp.row_key[r] >> 32) / 2);
-    }
-  }
-  // Flow bounds: the group outflows (f <= the off-ramps' and last segment's capacity), the ramp
-  // flows (r >= what the meter's least rate lets out, r <= capacity) and the upstream inflow.
-  auto bound = [&](int c, const std::string& what, int k) {
-    const double below = lp.col_lo[c] - x[c], above = x[c] - lp.col_hi[c];
-    const double v = std::max(below, above);
+  auto note = [&](const std::string& kind, double v, int k) {  // v veh beyond the limit at step k
     if (!(v > 1e-6)) return;
-    RowViolation& w = by_kind[what + (below > above ? " lower bound" : " upper bound")];
+    RowViolation& w = by_kind[kind];
     w.total_veh += v;
     ++w.steps;
     if (v > w.max_veh) {
       w.max_veh = v;
       w.step = k;
     }
+  };
+  for (std::size_t r = 0; r < lp.num_rows(); ++r) {
+    const std::size_t ord = static_cast<std::size_t>(lp.row_key[r] & 0xffffffffLL);
+    const std::string& kind = b.row_kind.at(ord);
+    if (kind.rfind("congestion", 0) == 0 || kind.rfind("conservation", 0) == 0) continue;
+    note(kind, std::max(lp.row_lo[r] - act[r], act[r] - lp.row_hi[r]),
+         static_cast<int>((lp.row_key[r] >> 32) / 2));
+  }
+  // Flow bounds: the group outflows (f <= the off-ramps' and last segment's capacity), the ramp
+  // flows (r >= what the meter's least rate lets out, r <= capacity) and the upstream inflow.
+  auto bound = [&](int c, const std::string& what, int k) {
+    const double below = lp.col_lo[c] - x[c], above = x[c] - lp.col_hi[c];
+    note(what + (below > above ? " lower bound" : " upper bound"), std::max(below, above), k);
   };
   for (int k = 0; k < b.K; ++k) {
     for (std::size_t g = 0; g < NG; ++g) bound(b.f_col[k][g], "outflow g" + std::to_string(g), k);

@@ -63,6 +63,9 @@ struct BuiltLp {
   std::vector<LpSegment> segments;
   std::vector<int> segment_of_ramp;  // the segment each on-ramp enters
   std::vector<std::vector<RowRef>> seg_row_k, seg_recv_k;  // [k][segment]: capacity, receiving
+  // [a row's place in its step's block (LinearProgram::row_key's low half)]: what it is, e.g.
+  // "receiving g3 cells 12-12" (diagnostics: metering_lp_check.hpp).
+  std::vector<std::string> row_kind;
 };
 
 // The LP of a validated problem (validate() first). `s`: the scenario with the LP's splits.

@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # One generalist on every corridor of experiments/generalist/generalist.yaml
 # (tools/generalist_corridors.txt): NoRM, ALINEA, the generalist as trained (G) and with its
-# rate never below ALINEA's (G_floor, RUN/floor) over the 5 noisy days of
-# experiments/generalist/corridor.yaml. The table (tools/generalist_table.py --eval) goes to
+# rate never below ALINEA's (G_floor, RUN/floor, made by tools/generalist_floor.sh) over the
+# 5 noisy days of experiments/generalist/corridor.yaml. The table (tools/generalist_table.py --eval) goes to
 # stdout and to OUT/table.md. The shipped generalist was trained on all of these corridors: the
 # table is in-sample; the leave-one-out table (tools/generalist_loo.sh) is the zero-shot one.
 #   tools/generalist_eval.sh [RUN (default models/generalist)] [--out runs/generalist_eval]
@@ -22,8 +22,7 @@ while [[ $# -gt 0 ]]; do
   esac
 done
 [[ -x "$lwrl" ]] || { echo "generalist_eval: $lwrl not built (run tools/test.sh)" >&2; exit 2; }
-[[ -f $run/config.yaml && -d $run/floor ]] || {
-  echo "generalist_eval: $run is not a generalist run directory with its floor/ (config.yaml, floor/config.yaml)" >&2; exit 2; }
+bash "$here/tools/generalist_floor.sh" "$run"  # G_floor: RUN/floor, never below ALINEA's rate
 mapfile -t corridors < <(grep -v '^#' "$here/tools/generalist_corridors.txt")
 mkdir -p "$out"
 for entry in "${corridors[@]}"; do

@@ -73,15 +73,7 @@ train_without() {
 }
 zero_shot() {
   local tag=$1 scenario=$2 extra=$3 run=$4
-  # The same policy deployed with its rate never below ALINEA's (env.floor_at_expert): a run
-  # directory that shares the checkpoint.
-  mkdir -p "$run/floor"
-  if grep -q '^  floor_at_expert:' "$run/config.yaml"; then
-    sed 's/^  floor_at_expert: .*/  floor_at_expert: true/' "$run/config.yaml" >"$run/floor/config.yaml"
-  else
-    sed 's/^  type: corridors$/  type: corridors\n  floor_at_expert: true/' "$run/config.yaml" >"$run/floor/config.yaml"
-  fi
-  ln -sf ../checkpoint.pt "$run/floor/checkpoint.pt"
+  bash "$here/tools/generalist_floor.sh" "$run"  # G_floor: never below ALINEA's rate
   compare_on "$tag" "$scenario" "$extra" "$run/zero_shot" --run "G=$run" --run "G_floor=$run/floor"
   # The learning curve on the held-out corridor: every snapshot, zero-shot (runs trained
   # before snapshots existed have none).

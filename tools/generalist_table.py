@@ -39,8 +39,8 @@ def mean_sd(values, digits):
     return f"{m:.{digits}f} +- {statistics.stdev(values):.{digits}f}"
 
 
-def print_table(first, paths_by_corridor, labels):
-    """One Markdown row per corridor: the paired VHT change of ALINEA and of each label against
+def print_table(first, paths_by_corridor, labels, seeds=True):
+    """One Markdown row per corridor (with its number of seeds when `seeds`): the paired VHT change of ALINEA and of each label against
     NoRM (mean +- sd over the seeds' 5-day means), each label's share of ALINEA's gain, the
     queue hours and longest ramp queue of ALINEA and each label, and whether each label does no
     harm (at most NoRM + 0.5 % on every seed)."""
@@ -71,12 +71,13 @@ def print_table(first, paths_by_corridor, labels):
                 m[k].append(float(r[k].get("max_queue_veh_mean", "nan")))
         shares = " / ".join(mean_sd(share[k], 0) + (" %" if share[k] else "") for k in labels)
         harm = " / ".join("yes" if all(x <= 0.5 for x in g[k]) else "no" for k in labels)
-        seeds = f" ({len(runs)} seed{'s' if len(runs) > 1 else ''})" if first != "corridor" else ""
-        print(f"| {corridor}{seeds} | {statistics.mean(norm):.0f} | {mean_sd(alinea, 2)} % | " +
+        count = f" ({len(runs)} seed{'s' if len(runs) > 1 else ''})" if seeds else ""
+        queues = " / ".join(f"{statistics.mean(q[k]):.0f}" for k in labels)
+        longest = " / ".join(f"{statistics.mean(m[k]):.0f}" for k in labels)
+        print(f"| {corridor}{count} | {statistics.mean(norm):.0f} | {mean_sd(alinea, 2)} % | " +
               " | ".join(f"{mean_sd(g[k], 2)} %" for k in labels) + f" | {shares} | "
-              f"{statistics.mean(qa):.0f} / " + " / ".join(f"{statistics.mean(q[k]):.0f}" for k in labels) +
-              f" | {statistics.mean(ma):.0f} / " + " / ".join(f"{statistics.mean(m[k]):.0f}" for k in labels) +
-              f" | {harm} |")
+              f"{statistics.mean(qa):.0f} / {queues} | {statistics.mean(ma):.0f} / {longest} | "
+              f"{harm} |")
 
 
 def by_corridor(out, pattern):
@@ -89,14 +90,19 @@ def by_corridor(out, pattern):
 
 
 def main(argv):
-    if len(argv) == 3 and argv[1] == "--eval":
-        # One generalist on every corridor: DIR/<corridor>/compare.csv (tools/generalist_eval.sh).
-        print_table("corridor", by_corridor(Path(argv[2]), "compare.csv"), ("G", "G_floor"))
-        return 0
-    if len(argv) != 2:
-        print(__doc__.strip().splitlines()[-2].strip(), file=sys.stderr)
+    evaluation = len(argv) == 3 and argv[1] == "--eval"
+    if not (evaluation or len(argv) == 2):
+        usage = __doc__.strip().splitlines()[-2:]
+        print("usage: " + "\n       ".join(line.strip() for line in usage), file=sys.stderr)
         return 2
-    out = Path(argv[1])
+    out = Path(argv[-1])
+    if not out.is_dir():
+        print(f"generalist_table.py: {out}: not a directory", file=sys.stderr)
+        return 2
+    if evaluation:
+        # One generalist on every corridor: DIR/<corridor>/compare.csv (tools/generalist_eval.sh).
+        print_table("corridor", by_corridor(out, "compare.csv"), ("G", "G_floor"), seeds=False)
+        return 0
     print_table("held-out corridor", by_corridor(out, "*/zero_shot/compare.csv"), ("G", "G_floor"))
     print_curves(out)
     tuned = by_corridor(out, "*/fine_tune/compare/compare.csv")

@@ -159,6 +159,13 @@ class GeneralistTable(unittest.TestCase):
         self.assertIn("| y | 500 | -2.00 % | 1.00 % | -3.00 % | -50 % / 150 % | 3 / 5 / 7 | "
                       "4 / 6 / 8 | no / yes |", out)
 
+    def test_bad_arguments_exit_2(self):
+        for args in ([], ["--eval"], ["/nonexistent"], ["--eval", "/nonexistent"]):
+            rc, out, err = run("generalist_table.py", *args)
+            self.assertEqual(rc, 2, args)
+            self.assertEqual(out, "", args)
+            self.assertIn("generalist_table.py", err)
+
 
 if __name__ == "__main__":
     unittest.main()

@@ -5,7 +5,10 @@
 # 5 noisy days of experiments/generalist/corridor.yaml. The table (tools/generalist_table.py --eval) goes to
 # stdout and to OUT/table.md. The shipped generalist was trained on all of these corridors: the
 # table is in-sample; the leave-one-out table (tools/generalist_loo.sh) is the zero-shot one.
+# With --yardsticks, the practitioners' HERO and MPC run on the same days (docs/controllers.md):
+# a model-based reference for how much each corridor gains beyond ALINEA.
 #   tools/generalist_eval.sh [RUN (default models/generalist)] [--out runs/generalist_eval]
+#                            [--yardsticks]
 # Needs $LWRL_BEATS_DIR with the corpus/ folder.
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
@@ -13,10 +16,12 @@ lwrl=${LWRL_CLI:-$here/build/tools/lwrl/lwrl}
 py=${PYTHON:-/usr/bin/python3}
 run=models/generalist
 out=runs/generalist_eval
+controllers=()
 while [[ $# -gt 0 ]]; do
   case "$1" in
     --out) out=$2; shift 2 ;;
-    -h|--help) sed -n '2,9p' "$0"; exit 0 ;;
+    --yardsticks) controllers=(--set 'eval.controllers=[norm,alinea,hero,mpc]'); shift ;;
+    -h|--help) sed -n '2,12p' "$0"; exit 0 ;;
     -*) echo "generalist_eval: unknown option $1" >&2; exit 2 ;;
     *) run=$1; shift ;;
   esac
@@ -29,7 +34,7 @@ for entry in "${corridors[@]}"; do
   IFS='|' read -r tag scenario extra <<<"$entry"
   sets=(--set "env.scenario=$scenario")
   [[ -n $extra ]] && sets+=(--set "$extra")
-  "$lwrl" compare "$here/experiments/generalist/corridor.yaml" "${sets[@]}" --run "G=$run" \
+  "$lwrl" compare "$here/experiments/generalist/corridor.yaml" "${sets[@]}" "${controllers[@]}" --run "G=$run" \
     --run "G_floor=$run/floor" --no-optimal --out "$out/$tag" >"$out/$tag.log" 2>&1 || {
     echo "generalist_eval: the evaluation on $tag failed, see $out/$tag.log" >&2; exit 1; }
 done

@@ -14,7 +14,8 @@ that have one.
 With OUT/<corridor>/<seed>/fine_tune/compare/compare.csv (generalist_loo.sh --fine-tune; rows G
 and FT, the generalist fine-tuned there), a third table of the same columns for G and FT.
 With --eval DIR, the table of one generalist on every corridor, DIR/<corridor>/compare.csv
-(tools/generalist_eval.sh; rows G and G_floor).
+(tools/generalist_eval.sh; rows G and G_floor, and the practitioners' HERO and MPC beside them
+where every corridor's file has them: generalist_eval.sh --yardsticks).
 
     tools/generalist_table.py runs/loo
     tools/generalist_table.py --eval runs/generalist_eval
@@ -101,7 +102,11 @@ def main(argv):
         return 2
     if evaluation:
         # One generalist on every corridor: DIR/<corridor>/compare.csv (tools/generalist_eval.sh).
-        print_table("corridor", by_corridor(out, "compare.csv"), ("G", "G_floor"), seeds=False)
+        found = by_corridor(out, "compare.csv")
+        everywhere = set.intersection(*(set(rows_of(p)) for _, runs in found for p in runs)) \
+            if found else set()
+        yardsticks = tuple(k for k in ("HERO", "MPC") if k in everywhere)
+        print_table("corridor", found, ("G", "G_floor") + yardsticks, seeds=False)
         return 0
     print_table("held-out corridor", by_corridor(out, "*/zero_shot/compare.csv"), ("G", "G_floor"))
     print_curves(out)

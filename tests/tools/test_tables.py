@@ -159,6 +159,25 @@ class GeneralistTable(unittest.TestCase):
         self.assertIn("| y | 500 | -2.00 % | 1.00 % | -3.00 % | -50 % / 150 % | 3 / 5 / 7 | "
                       "4 / 6 / 8 | no / yes |", out)
 
+    def test_yardsticks_where_every_corridor_has_them(self):
+        # HERO and MPC columns only when every corridor's file has the row: here MPC on both,
+        # HERO on one; MPC -3 % against ALINEA's -2 % is 150 % of its gain, -1 % is 25 % of -4 %
+        base = [("G", 505, 1.0, 5, 6), ("G_floor", 485, -3.0, 7, 8)]
+        self.write(os.path.join(self.dir.name, "ev", "y", "compare.csv"),
+                   [("NoRM", 500, 0.0, 1, 2), ("ALINEA", 490, -2.0, 3, 4), ("HERO", 495, -1.0, 4, 4),
+                    ("MPC", 485, -3.0, 9, 10)] + base)
+        self.write(os.path.join(self.dir.name, "ev", "z", "compare.csv"),
+                   [("NoRM", 100, 0.0, 1, 2), ("ALINEA", 96, -4.0, 3, 4), ("MPC", 99, -1.0, 2, 3)]
+                   + base)
+        rc, out, err = run("generalist_table.py", "--eval", os.path.join(self.dir.name, "ev"))
+        self.assertEqual(rc, 0, err)
+        self.assertIn("| G dVHT | G_floor dVHT | MPC dVHT | share of ALINEA's gain, "
+                      "G / G_floor / MPC |", out)
+        self.assertNotIn("HERO", out)
+        self.assertIn("| y | 500 | -2.00 % | 1.00 % | -3.00 % | -3.00 % | -50 % / 150 % / 150 % | "
+                      "3 / 5 / 7 / 9 | 4 / 6 / 8 / 10 | no / yes / yes |", out)
+        self.assertIn("| z | 100 | -4.00 % | 1.00 % | -3.00 % | -1.00 % | -25 % / 75 % / 25 % |", out)
+
     def test_bad_arguments_exit_2(self):
         for args in ([], ["--eval"], ["/nonexistent"], ["--eval", "/nonexistent"]):
             rc, out, err = run("generalist_table.py", *args)

@@ -36,6 +36,10 @@ const Keys kCommon = {
      }},
     {"mean_bound", [](const Config& c, const char* k,
                       AlgoConfig& a) { a.mean_bound = c.get(k, a.mean_bound, positive()); }},
+    {"noise_correlation",
+     [](const Config& c, const char* k, AlgoConfig& a) {
+       a.noise_correlation = c.get(k, a.noise_correlation, Range{0, 1, false, true});
+     }},
 };
 // TRPO and TNPG (natural policy optimisation).
 const Keys kNpo = {

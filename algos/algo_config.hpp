@@ -18,6 +18,12 @@ struct AlgoConfig {
   double entropy_coef = 0.0;       // bonus added to every surrogate
   // Penalty c_B mean(max(0, |mu| - b)^2) on policy-space means beyond b (0: off).
   double mean_bound_coef = 0.0, mean_bound = 1.0;
+  // Exploration noise correlated in time within an episode, AR(1) per action element:
+  // eps_t = rho eps_{t-1} + sqrt(1 - rho^2) xi_t, xi_t ~ N(0, 1), eps_0 = xi_0, so that every
+  // step's action is still N(mean, sigma^2) (the log-probabilities are unchanged) while a
+  // deviation lasts about 1 / (1 - rho) decisions (correlated action noise for PPO: Hollenstein,
+  // Martius and Piater, arXiv:2312.11091, 2023). 0: independent draws.
+  double noise_correlation = 0.0;
   // NPO family (TRPO, TNPG): mean KL(old || new) <= step_size.
   double step_size = 0.01;
   int cg_iters = 10;

@@ -1,5 +1,7 @@
 #include "algos/sampler.hpp"
 
+#include <cmath>
+
 #include "core/torch/tensor_view.hpp"
 
 namespace lwrl {
@@ -27,6 +29,8 @@ Batch Sampler::collect(GaussianPolicy& policy, at::Generator& gen, uint64_t epis
   std::vector<torch::Tensor> final_obs;
   std::vector<float> final_steps;
   std::vector<int> step_in_episode(N, 0);
+  torch::Tensor eps;  // [N, A]: the action noise of the last step (noise correlation only)
+  torch::Tensor fresh = torch::empty({N, 1});  // 1 where an episode starts this step
 
   venv_.reset(episode_seed);
   auto* rewards = b.rewards.data_ptr<float>();
@@ -35,7 +39,21 @@ Batch Sampler::collect(GaussianPolicy& policy, at::Generator& gen, uint64_t epis
     const torch::Tensor obs = b.obs.narrow(0, static_cast<int64_t>(t) * N, N);
     obs.copy_(obs_tensor(venv_));  // the batch row is the policy's input: one copy
     const GaussianDist d = policy->dist(obs);
-    const torch::Tensor a = policy->sample_rows(d, gen, first_slot_, total_slots_);
+    torch::Tensor a;
+    if (rho_ > 0) {
+      const torch::Tensor xi = GaussianPolicyImpl::noise_rows(d, gen, first_slot_, total_slots_);
+      if (t == 0) {
+        eps = xi;
+      } else {
+        auto* f = fresh.data_ptr<float>();
+        for (int i = 0; i < N; ++i) f[i] = step_in_episode[i] == 0 ? 1.f : 0.f;
+        const torch::Tensor ar = rho_ * eps + std::sqrt(1.0 - rho_ * rho_) * xi;
+        eps = torch::where(fresh > 0.5f, xi, ar);
+      }
+      a = GaussianPolicyImpl::from_noise(d, eps);
+    } else {
+      a = policy->sample_rows(d, gen, first_slot_, total_slots_);
+    }
     b.actions.narrow(0, static_cast<int64_t>(t) * N, N).copy_(a);
     b.means.narrow(0, static_cast<int64_t>(t) * N, N).copy_(d.mean);
     b.log_stds.narrow(0, static_cast<int64_t>(t) * N, N).copy_(d.log_std);

@@ -73,7 +73,7 @@ Trainer::Trainer(const Experiment& exp, RunDir run, bool resume, dist::Communica
     algo_ = make_algorithm(exp.algo, policy_);
   }
   sampler_ = std::make_unique<Sampler>(*venv_, exp.steps_per_env(spec.horizon), first_slot_,
-                                       exp.train.num_envs);
+                                       exp.train.num_envs, exp.algo.noise_correlation);
   const bool root = comm.is_root();
   const bool have_checkpoint = root && std::filesystem::exists(run_.checkpoint());
   if (resume && have_checkpoint) {

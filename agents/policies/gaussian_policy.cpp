@@ -227,11 +227,20 @@ torch::Tensor GaussianPolicyImpl::sample(const GaussianDist& d, at::Generator& g
 
 torch::Tensor GaussianPolicyImpl::sample_rows(const GaussianDist& d, at::Generator& gen,
                                               int64_t first, int64_t total) {
-  torch::NoGradGuard ng;
+  return from_noise(d, noise_rows(d, gen, first, total));
+}
+
+torch::Tensor GaussianPolicyImpl::noise_rows(const GaussianDist& d, at::Generator& gen,
+                                             int64_t first, int64_t total) {
   std::vector<int64_t> shape(d.mean.sizes().begin(), d.mean.sizes().end());
   const int64_t rows = shape[0];
   shape[0] = total;
-  const torch::Tensor eps = torch::randn(shape, gen, d.mean.options()).narrow(0, first, rows);
+  return torch::randn(shape, gen, d.mean.options()).narrow(0, first, rows);
+}
+
+// a = mu + sigma eps
+torch::Tensor GaussianPolicyImpl::from_noise(const GaussianDist& d, const torch::Tensor& eps) {
+  torch::NoGradGuard ng;
   return d.mean.detach() + torch::exp(d.log_std.detach()) * eps;
 }
 

@@ -48,6 +48,10 @@ class GaussianPolicyImpl : public torch::nn::Module {
   // one process sampling all env slots with the same generator.
   torch::Tensor sample_rows(const GaussianDist& d, at::Generator& gen, int64_t first,
                             int64_t total);
+  // The standard normal draw of sample_rows, and the action mean + sigma eps it makes.
+  static torch::Tensor noise_rows(const GaussianDist& d, at::Generator& gen, int64_t first,
+                                  int64_t total);
+  static torch::Tensor from_noise(const GaussianDist& d, const torch::Tensor& eps);
   static torch::Tensor log_prob(const GaussianDist& d, const torch::Tensor& a);    // [B]
   static torch::Tensor log_prob_elements(const GaussianDist& d, const torch::Tensor& a);  // [B, A]
   static torch::Tensor entropy(const GaussianDist& d);                             // [B]

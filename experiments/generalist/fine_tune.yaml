@@ -8,6 +8,9 @@
 # congestion downstream). Evaluate on the plain corridor's noisy days:
 #   lwrl compare experiments/generalist/corridor.yaml --set env.scenario=FILE.xml
 #     --run G=models/generalist --run FT=runs/generalist_fine_tune/0
+# On a heavily congested corridor, exploration noise correlated in time gains more
+# (--set algo.noise_correlation=0.95; docs/generalist.md, section 5): ALINEA integrates the ramp
+# flow, in which independent deviations largely cancel.
 name: generalist_fine_tune
 seed: 0
 env:

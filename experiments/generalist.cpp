@@ -140,16 +140,7 @@ void init_policy_from_run(GaussianPolicy& policy, const std::string& run_dir,
   auto from_buffers = started->named_buffers();
   for (auto& kv : policy->named_buffers()) kv.value().copy_(from_buffers[kv.key()]);
   policy->set_obs_stats(started->obs_stats());
-  if (!reset_log_std) return;
-  const double init_log_std = policy->config().init_log_std;
-  for (auto& kv : policy->named_parameters()) {
-    const std::string& k = kv.key();
-    const auto ends_with = [&](const std::string& s) {
-      return k.size() >= s.size() && k.compare(k.size() - s.size(), s.size(), s) == 0;
-    };
-    if (ends_with("log_std_bias") || k == "log_std") kv.value().fill_(init_log_std);
-    else if (ends_with("log_std_weight")) kv.value().zero_();
-  }
+  if (reset_log_std) policy->reset_log_std();
 }
 
 }  // namespace lwrl

@@ -56,6 +56,17 @@ RampHeadsImpl::RampHeadsImpl(int64_t features, const std::vector<int>& cells,
   }
 }
 
+void RampHeadsImpl::reset_log_std(double value) {
+  if (!log_std_head_) return;
+  torch::NoGradGuard ng;
+  log_std_weight.zero_();
+  log_std_bias.fill_(value);
+  if (ref_log_std_weight.defined()) {
+    ref_log_std_weight.zero_();
+    ref_log_std_bias.fill_(value);
+  }
+}
+
 RampOutput RampHeadsImpl::forward(const torch::Tensor& features) {
   TORCH_CHECK(features.dim() == 3 && features.size(1) == features_,
               "ramp heads: expected features [B, ", features_, ", N], got ", features.sizes());

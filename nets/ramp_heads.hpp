@@ -34,6 +34,9 @@ class RampHeadsImpl : public torch::nn::Module {
 
   // The MWR penalty (a scalar; zero, without graph, for shared and independent heads).
   torch::Tensor mwr_penalty();
+  // The log-std head (and its MWR reference) back to a constant log-std in every state:
+  // bias = value, weights = 0. No-op without a log-std head.
+  void reset_log_std(double value);
 
   HeadSharing sharing() const { return sharing_; }
   double mwr_alpha() const { return alpha_; }

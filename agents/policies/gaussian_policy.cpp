@@ -290,6 +290,12 @@ torch::Tensor GaussianPolicyImpl::regularizer() {
   return heads ? heads->mwr_penalty() : torch::zeros({});
 }
 
+void GaussianPolicyImpl::reset_log_std() {
+  torch::NoGradGuard ng;
+  if (log_std.defined()) log_std.fill_(cfg_.init_log_std);
+  if (heads) heads->reset_log_std(cfg_.init_log_std);
+}
+
 std::vector<torch::Tensor> GaussianPolicyImpl::trainable_parameters() { return parameters(); }
 
 // --- serialisation --------------------------------------------------------------------------

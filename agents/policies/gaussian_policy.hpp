@@ -63,6 +63,8 @@ class GaussianPolicyImpl : public torch::nn::Module {
   // Gaussian draw (policy space) -> env units: clip or tanh (policy.squash), then the box.
   torch::Tensor to_env_action(const torch::Tensor& a) const;
   torch::Tensor regularizer();  // scalar: the MWR penalty (mwr heads) or 0
+  // The exploration back to its start: log-std = config().init_log_std in every state.
+  void reset_log_std();
   void update_normalizer(const torch::Tensor& obs);  // adds a batch [B, obs_shape...]
   // The rows the normaliser's statistics are over: [B, obs_size], or [real cells, features]
   // with obs_norm: feature.

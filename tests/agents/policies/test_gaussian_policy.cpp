@@ -105,6 +105,35 @@ TEST(GaussianPolicy, LogStdIsClampedToItsMinimum) {
   EXPECT_FLOAT_EQ(pol->dist(torch::zeros({1, 4})).log_std.min().item<float>(), -2.f);
 }
 
+TEST(GaussianPolicy, ResetLogStdIsInitLogStdInEveryState) {
+  torch::manual_seed(3);
+  PolicyConfig c;
+  c.init_log_std = -0.8;
+  GaussianPolicy mlp(c, mlp_spec());  // one log-std per action element
+  {
+    torch::NoGradGuard ng;
+    mlp->log_std.fill_(-2.5);
+  }
+  mlp->reset_log_std();
+  EXPECT_TRUE(torch::allclose(mlp->dist(torch::randn({5, 4})).log_std, torch::full({5, 3}, -0.8)));
+
+  c.network = "conv";
+  c.heads = "mwr";
+  c.per_ramp_log_std = true;  // state-dependent: after a trained-looking perturbation it varies
+  GaussianPolicy conv(c, conv_spec());
+  {
+    torch::NoGradGuard ng;
+    conv->heads->log_std_weight.normal_(0.0, 1.0);
+    conv->heads->ref_log_std_bias.fill_(-3.0);
+  }
+  const auto obs = torch::rand({6, 20, 3});
+  EXPECT_GT(conv->dist(obs).log_std.std().item<double>(), 1e-3);
+  conv->reset_log_std();
+  EXPECT_TRUE(torch::allclose(conv->dist(obs).log_std, torch::full({6, 4}, -0.8)));
+  EXPECT_TRUE(torch::equal(conv->heads->ref_log_std_bias, torch::full({1}, -0.8)));
+  EXPECT_EQ(conv->heads->ref_log_std_weight.abs().max().item<float>(), 0.f);
+}
+
 TEST(GaussianPolicy, NormalizerUsesRunningStatistics) {
   GaussianPolicy pol(PolicyConfig{}, mlp_spec());
   const auto batch = torch::randn({500, 4}) * 3 + 5;
